@@ -1,0 +1,69 @@
+#include "algorithms/cases.h"
+
+#include <functional>
+#include <random>
+
+#include "core/errors.h"
+#include "dim2/generators.h"
+
+namespace cdf {
+namespace {
+
+struct Entry {
+  const char* name;
+  std::function<FieldCase()> make;
+};
+
+FieldCase circle_levels() {
+  FieldCase c{"field-circle",
+              "thesis Fig. 3.5 / 4.3 input: 50 points on a circle of radius 1 at (4,4), refined "
+              "about levels 0, .7, 2, 5 to leaf .2",
+              circle_points(Vec<2>(4, 4), 1, 50),
+              {}};
+  c.job.refinement = Refinement::levels;
+  c.job.levels = {0, 0.7, 2, 5};
+  c.job.options.min_leaf = 0.2;
+  c.job.options.subsamples = 5;
+  return c;
+}
+
+FieldCase eight_points_voronoi() {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<2>> pts;
+  for (int k = 0; k < 8; ++k) pts.emplace_back(u(rng), u(rng));
+  FieldCase c{"field-voronoi",
+              "thesis Fig. 3.6: eight points in the unit square, every cell with several "
+              "candidates refined to leaf .01",
+              PointSet<2>(std::move(pts)),
+              {}};
+  c.job.refinement = Refinement::voronoi;
+  c.job.root = Cube<2>{Vec<2>(0, 0), 1};
+  c.job.options.min_leaf = 0.01;
+  c.job.options.subsamples = 2;
+  return c;
+}
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      {"field-circle", circle_levels},
+      {"field-voronoi", eight_points_voronoi},
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> list_cases() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Entry& e : registry()) out.emplace_back(e.name, e.make().description);
+  return out;
+}
+
+FieldCase field_case(const std::string& name) {
+  for (const Entry& e : registry())
+    if (name == e.name) return e.make();
+  throw InputError("case: no case named '" + name + "' (cdfmesh case --list shows them)");
+}
+
+}  // namespace cdf

@@ -1,0 +1,61 @@
+#include <filesystem>
+#include <iostream>
+
+#include "algorithms/cases.h"
+#include "apps/command_line.h"
+#include "apps/commands.h"
+#include "apps/write_field.h"
+#include "core/errors.h"
+
+namespace cdf::app {
+namespace {
+
+constexpr const char* usage =
+    "usage: cdfmesh case NAME --out DIR\n"
+    "       cdfmesh case --list\n"
+    "Runs a built-in case with the thesis's parameters and writes its outputs into DIR.";
+
+}  // namespace
+
+int run_case(const std::vector<std::string>& args) {
+  po::options_description o("case options");
+  o.add_options()("name", po::value<std::string>(), "the case")("list", "list the cases")(
+      "out", po::value<std::string>(), "output directory (created if missing)");
+  po::positional_options_description positional;
+  positional.add("name", 1);
+  po::variables_map vm;
+  po::options_description all = o;
+  all.add_options()("help,h", "show this help");
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(positional).run(), vm);
+  } catch (const po::error& e) {
+    throw InputError(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << usage << "\n\n" << all << "\n";
+    return 0;
+  }
+  if (vm.count("list")) {
+    for (const auto& [name, description] : list_cases())
+      std::cout << name << "\t" << description << "\n";
+    return 0;
+  }
+  if (!vm.count("name")) throw InputError("case: name a case (cdfmesh case --list shows them)");
+  if (!vm.count("out")) throw InputError("case: --out DIR is required");
+  FieldCase c = field_case(vm["name"].as<std::string>());
+  const std::filesystem::path dir = vm["out"].as<std::string>();
+  Progress progress(c.name);
+  c.job.options.progress = [&](std::size_t n) { progress(n); };
+  const Field<2> field = build_field(c.points, c.job);
+  progress.finish(field.tree().leaf_count());
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
+  write_field(field, {(dir / "leaves.csv").string(), (dir / "field.vtu").string(),
+                      (dir / "field.svg").string()});
+  std::cout << c.name << ": " << c.points.size() << " points, " << field.tree().leaf_count()
+            << " leaves -> " << dir.string() << "/{leaves.csv,field.vtu,field.svg}\n";
+  return 0;
+}
+
+}  // namespace cdf::app

@@ -1,0 +1,85 @@
+#include <iostream>
+
+#include "algorithms/field_job.h"
+#include "apps/command_line.h"
+#include "apps/commands.h"
+#include "apps/write_field.h"
+#include "core/errors.h"
+#include "core/levels.h"
+#include "core/point_io.h"
+#include "core/root.h"
+
+namespace cdf::app {
+namespace {
+
+constexpr const char* usage =
+    "usage: cdfmesh field --points FILE [--dim 2|3] [--root X0,Y0[,Z0],SIDE] --min-leaf H\n"
+    "                     [--refine levels|voronoi|objects|short] [--levels SPEC]\n"
+    "                     [--subsamples N] [--method root-down|surface-out]\n"
+    "                     --out-leaves FILE [--out-vtu FILE] [--out-svg FILE]\n"
+    "Builds the correspondence distance field of the points and writes its leaves.";
+
+template <int D>
+int field(const po::variables_map& vm) {
+  const std::string path = get(vm, "points");
+  const PointSet<D> points = read_points_file<D>(path);
+  FieldJob<D> job;
+  const std::string refine = get(vm, "refine", vm.count("levels") ? "levels" : "voronoi");
+  if (refine == "levels") {
+    if (!vm.count("levels")) throw InputError("--refine levels needs --levels");
+    job.refinement = Refinement::levels;
+  } else if (refine == "voronoi") {
+    job.refinement = Refinement::voronoi;
+  } else if (refine == "objects") {
+    if (!points.has_objects())
+      throw InputError(path + ": --refine objects needs an object id column");
+    job.refinement = Refinement::objects;
+  } else if (refine == "short") {
+    job.refinement = Refinement::short_lists;
+    job.short_limit = std::size_t(get_whole(vm, "short", 8, 1, 1 << 20));
+  } else {
+    throw InputError("--refine: must be levels, voronoi, objects or short, not " + refine);
+  }
+  if (vm.count("levels")) job.levels = parse_levels(get(vm, "levels"));
+  const std::string method = get(vm, "method", "root-down");
+  if (method != "root-down" && method != "surface-out")
+    throw InputError("--method: must be root-down or surface-out, not " + method);
+  job.method = method == "root-down" ? Method::root_down : Method::surface_out;
+  if (vm.count("root")) job.root = parse_root<D>(get(vm, "root"));
+  job.options.min_leaf = get_real(vm, "min-leaf", 0);
+  job.options.subsamples = int(get_whole(vm, "subsamples", 2, 1, 64));
+  job.options.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+  Progress progress("refining");
+  job.options.progress = [&](std::size_t n) { progress(n); };
+  const Field<D> f = build_field(points, job);
+  progress.finish(f.tree().leaf_count());
+  write_field(f, {get(vm, "out-leaves"), get(vm, "out-vtu"), get(vm, "out-svg")});
+  return 0;
+}
+
+}  // namespace
+
+int run_field(const std::vector<std::string>& args) {
+  po::options_description o("field options");
+  o.add_options()("points", po::value<std::string>()->required(), "points file")(
+      "dim", po::value<std::string>(), "2 (default) or 3")(
+      "root", po::value<std::string>(),
+      "root cube X0,Y0[,Z0],SIDE (default: the points' bounding cube grown by 10% and the "
+      "largest level)")("min-leaf", po::value<std::string>()->required(),
+                        "a leaf holding the feature is split while its side exceeds H")(
+      "refine", po::value<std::string>(),
+      "feature: levels (default with --levels), voronoi (default), objects, short")(
+      "levels", po::value<std::string>(), "D1,D2,... or geom:FIRST,GROWTH,COUNT")(
+      "short", po::value<std::string>(), "with --refine short: most candidates a leaf keeps (8)")(
+      "subsamples", po::value<std::string>(), "sub-boxes per axis for the dmax2 bound (2)")(
+      "method", po::value<std::string>(), "root-down (default) or surface-out")(
+      "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
+      "out-leaves", po::value<std::string>()->required(), "leaves CSV")(
+      "out-vtu", po::value<std::string>(), "leaves as VTK cells")(
+      "out-svg", po::value<std::string>(), "2D picture of the quadtree");
+  po::variables_map vm;
+  if (!parse(args, o, vm, usage)) return 0;
+  return get_dim(vm) == 2 ? field<2>(vm) : field<3>(vm);
+}
+
+}  // namespace cdf::app

@@ -1,0 +1,57 @@
+/// @file
+/// The field over one cell (thesis 3.1.3): the exact minimum squared distance to the points, an
+/// upper bound of the maximum, and the candidates, the points that can be closest in the cell.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/point_set.h"
+#include "core/tree.h"
+
+namespace cdf {
+
+struct CellBounds {
+  double dmin2;  ///< exact min over x in the cell and p of |x - p|^2
+  double dmax2;  ///< upper bound of max over x in the cell of the nearest squared distance
+};
+
+/// Evaluates cells with reusable scratch space, so evaluating allocates nothing once warm.
+///
+/// With N subsamples the cell is split into N^D sub-boxes; dmax2 is the maximum over sub-boxes of
+/// each one's loose bound (the minimum over points of the farthest-corner distance); N = 1 is the
+/// loose bound itself. Candidates are exactly the points p with mind2(p, cell) <= dmax2.
+///
+/// A cell's result depends only on its box and the point set, provided `in` holds every
+/// candidate of the cell and every minimiser of a sub-box bound; a parent's candidates always do,
+/// because sub-box edges come from Tree::lattice_coord and so nest exactly.
+template <int D>
+class CellEvaluator {
+ public:
+  static constexpr int max_subsamples = 64;
+
+  /// @pre 1 <= subsamples <= max_subsamples
+  CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, int subsamples);
+
+  /// @param cell the cell to evaluate
+  /// @param in   points to consider, ascending; must include the cell's candidates
+  /// @param out  the cell's candidates are appended here, ascending
+  /// @pre !in.empty()
+  CellBounds evaluate(const Node<D>& cell, std::span<const PointId> in, std::vector<PointId>& out);
+
+  int subsamples() const { return parts_; }
+
+ private:
+  const PointSet<D>& points_;
+  const Tree<D>& tree_;
+  int parts_;
+  std::vector<double> mind2_;  ///< per input point
+  std::vector<double> best_;   ///< per sub-box: the smallest farthest-corner distance so far
+  std::vector<double> edges_;  ///< D rows of parts_ + 1 sub-box edges
+  std::vector<double> terms_;  ///< D rows of parts_ per-axis farthest-end distances
+};
+
+extern template class CellEvaluator<2>;
+extern template class CellEvaluator<3>;
+
+}  // namespace cdf

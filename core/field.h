@@ -1,0 +1,65 @@
+/// @file
+/// The correspondence distance field (thesis 3.1.2, the OwnPt array) over a tree: per node the
+/// exact dmin2, the upper bound dmax2, and a leaf's candidates as a range into one flat pool.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/cell_field.h"
+#include "core/point_set.h"
+#include "core/tree.h"
+
+namespace cdf {
+
+/// The field owns its tree and refers to the points, which the caller owns and keeps alive.
+///
+/// A leaf carries its cell's exact field (see CellEvaluator). An internal node carries the
+/// aggregate of its leaves: dmin2 the minimum of theirs (exact for its box), dmax2 the maximum of
+/// theirs (an upper bound), and no candidates of its own.
+template <int D>
+class Field {
+ public:
+  /// An empty field over `tree`: every node still to be assigned.
+  /// @pre 1 <= subsamples <= CellEvaluator<D>::max_subsamples
+  Field(const PointSet<D>& points, Tree<D> tree, int subsamples);
+
+  const PointSet<D>& points() const { return *points_; }
+  const Tree<D>& tree() const { return tree_; }
+  int subsamples() const { return subsamples_; }
+
+  double dmin2(NodeId n) const { return dmin2_[index(n)]; }
+  double dmax2(NodeId n) const { return dmax2_[index(n)]; }
+  /// A leaf's candidates, ascending point indices; empty for an internal node.
+  std::span<const PointId> candidates(NodeId n) const {
+    return {pool_.data() + begin_[index(n)], count_[index(n)]};
+  }
+  /// Candidates stored over all leaves.
+  std::size_t candidate_count() const { return pool_.size(); }
+  /// Bytes held by the tree, the per-node arrays and the pool.
+  std::size_t bytes() const;
+
+  /// Splits a leaf, making room for its children's field; the parent's candidates stay until
+  /// the children are assigned (they are the input to evaluate them).
+  NodeId split(NodeId leaf);
+  /// Sets a leaf's field, appending its candidates to the pool.
+  void assign(NodeId leaf, CellBounds bounds, std::span<const PointId> candidates);
+  /// Aggregates internal nodes from their children and releases spare capacity.
+  void finish();
+
+ private:
+  const PointSet<D>* points_;
+  Tree<D> tree_;
+  int subsamples_;
+  std::vector<double> dmin2_;
+  std::vector<double> dmax2_;
+  std::vector<std::uint32_t> begin_;
+  std::vector<std::uint32_t> count_;
+  std::vector<PointId> pool_;
+};
+
+extern template class Field<2>;
+extern template class Field<3>;
+
+}  // namespace cdf

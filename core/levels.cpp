@@ -1,0 +1,41 @@
+#include "core/levels.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/text_fields.h"
+
+namespace cdf {
+
+std::vector<double> parse_levels(const std::string& spec) {
+  std::vector<double> levels;
+  if (spec.rfind("geom:", 0) == 0) {
+    const auto v = parse_real_list(std::string_view(spec).substr(5), "--levels");
+    if (v.size() != 3) throw InputError("--levels: geom: takes FIRST,GROWTH,COUNT");
+    const double first = v[0], growth = v[1];
+    if (!(first > 0) || !(growth > 0))
+      throw InputError("--levels: geom: FIRST and GROWTH must be positive");
+    if (v[2] != std::floor(v[2]) || v[2] < 1 || v[2] > 100000)
+      throw InputError("--levels: geom: COUNT must be a whole number from 1 to 100000");
+    double d = first, step = first;
+    for (int k = 0; k < int(v[2]); ++k) {
+      levels.push_back(d);
+      step *= growth;
+      d += step;
+    }
+    if (!std::isfinite(levels.back())) throw InputError("--levels: geom: the levels overflow");
+  } else {
+    levels = parse_real_list(spec, "--levels");
+  }
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (levels[k] < 0)
+      throw InputError("--levels: level " + std::to_string(k + 1) + " is negative");
+    if (k > 0 && !(levels[k] > levels[k - 1]))
+      throw InputError("--levels: levels must be increasing; level " + std::to_string(k + 1) +
+                       " is not greater than level " + std::to_string(k));
+  }
+  if (levels.front() != 0) levels.insert(levels.begin(), 0.0);
+  return levels;
+}
+
+}  // namespace cdf

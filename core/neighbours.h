@@ -1,0 +1,78 @@
+/// @file
+/// Neighbour finding (thesis 3.1.1) by a top-down walk, in exact integer arithmetic: a leaf's
+/// all-neighbours are the other leaves touching its closed box, its face neighbours those sharing
+/// a (D-1)-dimensional piece of boundary, its corner neighbours the rest.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/tree.h"
+
+namespace cdf {
+
+/// How two closed cells meet.
+enum class Contact { none, same, face, corner };
+
+template <int D>
+Contact contact(const Tree<D>& tree, NodeId a, NodeId b) {
+  const Node<D>& na = tree.node(a);
+  const Node<D>& nb = tree.node(b);
+  const std::uint64_t sa = Tree<D>::cells(na.level);
+  const std::uint64_t sb = Tree<D>::cells(nb.level);
+  int touching_axes = 0;
+  for (int i = 0; i < D; ++i) {
+    const std::uint64_t alo = na.anchor[i], ahi = alo + sa;
+    const std::uint64_t blo = nb.anchor[i], bhi = blo + sb;
+    if (ahi < blo || bhi < alo) return Contact::none;
+    if (ahi == blo || bhi == alo) ++touching_axes;
+  }
+  if (touching_axes == 0) return a == b ? Contact::same : Contact::none;
+  return touching_axes == 1 ? Contact::face : Contact::corner;
+}
+
+/// Calls fn(leaf) for every leaf whose closed box meets the closed integer box [lo, hi] (in
+/// units of the finest cell), visiting only subtrees that meet it.
+template <int D, class Fn>
+void for_each_leaf_meeting(const Tree<D>& tree, const std::array<std::uint64_t, D>& lo,
+                           const std::array<std::uint64_t, D>& hi, Fn&& fn) {
+  NodeId stack[Tree<D>::max_depth * Dim<D>::children + 1];
+  int top = 0;
+  stack[top++] = Tree<D>::root();
+  while (top > 0) {
+    const NodeId n = stack[--top];
+    const Node<D>& nd = tree.node(n);
+    const std::uint64_t s = Tree<D>::cells(nd.level);
+    bool meets = true;
+    for (int i = 0; i < D; ++i)
+      meets = meets && nd.anchor[i] <= hi[i] && lo[i] <= nd.anchor[i] + s;
+    if (!meets) continue;
+    if (nd.is_leaf()) {
+      fn(n);
+      continue;
+    }
+    for (int k = Dim<D>::children - 1; k >= 0; --k) stack[top++] = tree.child(n, k);
+  }
+}
+
+/// Appends to `out` the leaves meeting `leaf` of the wanted kind: all (face or corner), face only,
+/// or corner only. The leaf itself is never included.
+enum class Neighbourhood { all, face, corner };
+
+template <int D>
+void neighbours(const Tree<D>& tree, NodeId leaf, Neighbourhood kind, std::vector<NodeId>& out) {
+  const Node<D>& nd = tree.node(leaf);
+  std::array<std::uint64_t, D> lo, hi;
+  for (int i = 0; i < D; ++i) {
+    lo[i] = nd.anchor[i];
+    hi[i] = lo[i] + Tree<D>::cells(nd.level);
+  }
+  for_each_leaf_meeting<D>(tree, lo, hi, [&](NodeId m) {
+    const Contact c = contact(tree, leaf, m);
+    const bool wanted = (c == Contact::face && kind != Neighbourhood::corner) ||
+                        (c == Contact::corner && kind != Neighbourhood::face);
+    if (wanted) out.push_back(m);
+  });
+}
+
+}  // namespace cdf

@@ -1,0 +1,27 @@
+#include "core/refine.h"
+
+#include <cmath>
+
+#include "core/cell_field.h"
+
+namespace cdf {
+
+void validate(const RefineOptions& options, double root_side, int tree_max_depth) {
+  if (!std::isfinite(options.min_leaf) || !(options.min_leaf > 0))
+    throw InputError("--min-leaf: must be a positive finite number, not " +
+                     std::to_string(options.min_leaf));
+  if (options.subsamples < 1 || options.subsamples > CellEvaluator<2>::max_subsamples)
+    throw InputError("--subsamples: must be a whole number from 1 to " +
+                     std::to_string(CellEvaluator<2>::max_subsamples) + ", not " +
+                     std::to_string(options.subsamples));
+  const int depth = options.max_depth < 0 ? tree_max_depth : options.max_depth;
+  if (options.max_depth > tree_max_depth)
+    throw InputError("maximum depth " + std::to_string(options.max_depth) +
+                     " exceeds the tree's " + std::to_string(tree_max_depth));
+  if (std::ldexp(root_side, -depth) > options.min_leaf)
+    throw InputError("--min-leaf: " + std::to_string(options.min_leaf) + " needs more than " +
+                     std::to_string(depth) + " levels below a root of side " +
+                     std::to_string(root_side));
+}
+
+}  // namespace cdf

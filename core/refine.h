@@ -1,0 +1,117 @@
+/// @file
+/// Root-down computation and refinement (thesis 3.1.3 and 3.2, "resolve" of 4.3): a child's
+/// field is computed from its parent's candidates only, and a leaf holding the feature is split
+/// until it is no larger than the minimum leaf size.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "core/field.h"
+#include "core/predicates.h"
+
+namespace cdf {
+
+struct RefineOptions {
+  /// A leaf holding the feature is split while its side exceeds this, so resolved leaves have a
+  /// side in (min_leaf / 2, min_leaf].
+  double min_leaf = 0;
+  /// Deepest level a split may create; -1 for the tree's own limit.
+  int max_depth = -1;
+  /// Splitting beyond this many leaves throws LimitError (default: about 3 GiB of nodes).
+  std::size_t max_leaves = std::size_t{1} << 26;
+  /// Storing more candidates than this throws LimitError (default: 4 GiB of indices).
+  std::size_t max_candidates = std::size_t{1} << 30;
+  /// Sub-boxes per axis for the dmax2 bound; 1 is the loose bound.
+  int subsamples = 1;
+  /// Called about every 65,536 splits with the current leaf count.
+  std::function<void(std::size_t)> progress;
+};
+
+/// Checks the options against the root and the tree's limits.
+/// @throw InputError for a non-positive or non-finite min_leaf, subsamples out of [1, 64], or a
+///        min_leaf that needs more levels than the tree has
+void validate(const RefineOptions& options, double root_side, int tree_max_depth);
+
+namespace detail {
+
+template <int D, class Predicate>
+class RootDown {
+ public:
+  RootDown(Field<D>& field, const RefineOptions& options, Predicate& split)
+      : field_(field),
+        options_(options),
+        split_(split),
+        evaluator_(field.points(), field.tree(), field.subsamples()),
+        lists_(Tree<D>::max_depth + 1),
+        max_depth_(options.max_depth < 0 ? Tree<D>::max_depth : options.max_depth) {}
+
+  void run(std::span<const PointId> all) {
+    const CellBounds b = evaluator_.evaluate(field_.tree().node(Tree<D>::root()), all, lists_[0]);
+    visit(Tree<D>::root(), b);
+  }
+
+ private:
+  /// lists_[level] holds the candidates of the node being visited at that level.
+  void visit(NodeId n, CellBounds bounds) {
+    const Node<D> node = field_.tree().node(n);
+    const std::vector<PointId>& mine = lists_[node.level];
+    const bool refine = node.level < max_depth_ &&
+                        field_.tree().side(node.level) > options_.min_leaf &&
+                        split_(CellView<D>{node, bounds, mine});
+    if (!refine) {
+      if (field_.candidate_count() + mine.size() > options_.max_candidates)
+        throw LimitError("refinement would store more than " +
+                         std::to_string(options_.max_candidates) +
+                         " candidates (raise the limit or the minimum leaf size)");
+      field_.assign(n, bounds, mine);
+      return;
+    }
+    if (field_.tree().leaf_count() + Dim<D>::children - 1 > options_.max_leaves)
+      throw LimitError("refinement would make more than " + std::to_string(options_.max_leaves) +
+                       " leaves (raise the limit or the minimum leaf size)");
+    const NodeId first = field_.split(n);
+    if (options_.progress && ++splits_ % 65536 == 0) options_.progress(field_.tree().leaf_count());
+    std::vector<PointId>& theirs = lists_[node.level + 1];
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      const NodeId c{index(first) + std::uint32_t(k)};
+      theirs.clear();
+      const CellBounds cb = evaluator_.evaluate(field_.tree().node(c), mine, theirs);
+      visit(c, cb);
+    }
+  }
+
+  Field<D>& field_;
+  const RefineOptions& options_;
+  Predicate& split_;
+  CellEvaluator<D> evaluator_;
+  std::vector<std::vector<PointId>> lists_;
+  int max_depth_;
+  std::size_t splits_ = 0;
+};
+
+}  // namespace detail
+
+/// Builds the field over the root cube root-down, splitting every leaf for which
+/// `split(CellView<D>)` is true until the stop rules hold.
+/// @pre points outlive the returned field
+/// @throw InputError for an empty point set or bad options (see validate)
+/// @throw LimitError when the leaf or candidate limit would be exceeded
+template <int D, class Predicate>
+Field<D> refine_root_down(const PointSet<D>& points, const Cube<D>& root,
+                          const RefineOptions& options, Predicate split) {
+  if (points.empty()) throw InputError("the point set is empty");
+  Tree<D> tree(root.lo, root.side);
+  validate(options, root.side, Tree<D>::max_depth);
+  Field<D> field(points, std::move(tree), options.subsamples);
+  std::vector<PointId> all(points.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = PointId(i);
+  detail::RootDown<D, Predicate>(field, options, split).run(all);
+  field.finish();
+  return field;
+}
+
+}  // namespace cdf

@@ -1,0 +1,40 @@
+#include "core/root.h"
+
+#include <cassert>
+
+#include "core/errors.h"
+#include "core/text_fields.h"
+
+namespace cdf {
+
+template <int D>
+Cube<D> default_root(const PointSet<D>& points, double max_level) {
+  assert(!points.empty());
+  const Box<D> b = points.bounds();
+  const Vec<D> centre = (b.lo + b.hi) / 2;
+  const double extent = (b.hi - b.lo).maxCoeff();
+  // A single point (or coincident ones) has no extent: give it a unit cell around it.
+  double half = extent > 0 ? 0.55 * extent : 0.5;
+  half += max_level;
+  return {centre - Vec<D>::Constant(half), 2 * half};
+}
+
+template <int D>
+Cube<D> parse_root(const std::string& text) {
+  const auto v = parse_real_list(text, "--root");
+  if (v.size() != D + 1)
+    throw InputError("--root: expected " + std::to_string(D + 1) +
+                     " numbers (the lower corner, then the side), got " + std::to_string(v.size()));
+  if (!(v[D] > 0)) throw InputError("--root: the side must be positive, not " + std::to_string(v[D]));
+  Cube<D> c;
+  for (int i = 0; i < D; ++i) c.lo[i] = v[i];
+  c.side = v[D];
+  return c;
+}
+
+template Cube<2> default_root(const PointSet<2>&, double);
+template Cube<3> default_root(const PointSet<3>&, double);
+template Cube<2> parse_root(const std::string&);
+template Cube<3> parse_root(const std::string&);
+
+}  // namespace cdf

@@ -1,0 +1,66 @@
+#include "core/text_fields.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+
+#include "core/errors.h"
+
+namespace cdf {
+
+std::vector<std::string_view> split_fields(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  const auto separator = [](char c) {
+    return c == ',' || c == ' ' || c == '\t' || c == '\r' || c == '\n';
+  };
+  while (i < line.size()) {
+    while (i < line.size() && separator(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !separator(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+bool starts_number(std::string_view field) {
+  double v = 0;
+  const char* first = field.data();
+  if (!field.empty() && field.front() == '+') ++first;
+  return std::from_chars(first, field.data() + field.size(), v).ec != std::errc::invalid_argument;
+}
+
+double parse_real(std::string_view field, const std::string& where) {
+  double v = 0;
+  const char* first = field.data();
+  if (!field.empty() && field.front() == '+') ++first;
+  const auto [end, ec] = std::from_chars(first, field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size())
+    throw InputError(where + ": '" + std::string(field) + "' is not a number");
+  if (!std::isfinite(v))
+    throw InputError(where + ": '" + std::string(field) + "' is not a finite number");
+  return v;
+}
+
+std::uint32_t parse_index(std::string_view field, const std::string& where) {
+  std::uint32_t v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size())
+    throw InputError(where + ": '" + std::string(field) +
+                     "' is not a whole number from 0 to 4294967295");
+  return v;
+}
+
+std::vector<double> parse_real_list(std::string_view text, const std::string& what) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(parse_real(text.substr(start, comma - start), what));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace cdf

@@ -1,0 +1,31 @@
+/// @file
+/// Splitting and parsing the fields of text input lines, with errors that name the place.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cdf {
+
+/// Splits at commas and white space; empty fields between separators are dropped.
+std::vector<std::string_view> split_fields(std::string_view line);
+
+/// Whether the field begins like a number (NaN and infinity included): a line whose first field
+/// does not is a header.
+bool starts_number(std::string_view field);
+
+/// Parses a whole field as a finite double.
+/// @param where prefix for the error message, e.g. "points.txt:12"
+/// @throw InputError if the field is not a number or is NaN or infinite
+double parse_real(std::string_view field, const std::string& where);
+
+/// Parses a whole field as a non-negative integer that fits 32 bits.
+/// @throw InputError otherwise
+std::uint32_t parse_index(std::string_view field, const std::string& where);
+
+/// Parses a comma-separated list of finite reals ("1,2.5,3").
+/// @throw InputError naming `what` if a field is not a finite number
+std::vector<double> parse_real_list(std::string_view text, const std::string& what);
+
+}  // namespace cdf

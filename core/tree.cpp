@@ -1,0 +1,116 @@
+#include "core/tree.h"
+
+#include <cassert>
+#include <cmath>
+#include <string>
+
+#include "core/errors.h"
+
+namespace cdf {
+
+template <int D>
+Tree<D>::Tree(const Vec<D>& lo, double side) : root_lo_(lo), root_side_(side) {
+  if (!lo.allFinite()) throw InputError("root: the lower corner is not finite");
+  if (!std::isfinite(side) || !(side > 0))
+    throw InputError("root: the side must be a positive finite number, not " +
+                     std::to_string(side));
+  if (!(lo.array() + side).allFinite()) throw InputError("root: the upper corner overflows");
+  nodes_.push_back(Node<D>{{}, 0, 0});
+}
+
+template <int D>
+NodeId Tree<D>::split(NodeId n) {
+  assert(is_leaf(n) && node(n).level < max_depth);
+  assert(nodes_.size() + Dim<D>::children <= UINT32_MAX);
+  const auto first = static_cast<std::uint32_t>(nodes_.size());
+  const Node<D> parent = node(n);
+  const auto half = static_cast<std::uint32_t>(cells(parent.level + 1));
+  for (int k = 0; k < Dim<D>::children; ++k) {
+    Node<D> c{parent.anchor, 0, static_cast<std::uint8_t>(parent.level + 1)};
+    for (int i = 0; i < D; ++i)
+      if (k >> i & 1) c.anchor[i] += half;
+    nodes_.push_back(c);
+  }
+  nodes_[index(n)].first_child = first;
+  leaf_count_ += Dim<D>::children - 1;
+  return NodeId{first};
+}
+
+template <int D>
+double Tree<D>::side(int level) const {
+  return std::ldexp(root_side_, -level);
+}
+
+template <int D>
+double Tree<D>::lattice_coord(int axis, std::uint64_t t, std::uint64_t refine) const {
+  // t and the denominator are exact doubles (< 2^53) and the quotient is correctly rounded, so
+  // the map is monotone in t and exact wherever t / denominator is a dyadic number.
+  const double denominator = static_cast<double>(refine << max_depth);
+  return root_lo_[axis] + root_side_ * (static_cast<double>(t) / denominator);
+}
+
+template <int D>
+Box<D> Tree<D>::box(const Node<D>& n) const {
+  Box<D> b;
+  const std::uint64_t s = cells(n.level);
+  for (int i = 0; i < D; ++i) {
+    b.lo[i] = lattice_coord(i, n.anchor[i]);
+    b.hi[i] = lattice_coord(i, n.anchor[i] + s);
+  }
+  return b;
+}
+
+template <int D>
+void Tree<D>::sub_edges(const Node<D>& n, int axis, int parts, double* out) const {
+  const std::uint64_t s = cells(n.level);
+  const auto refine = static_cast<std::uint64_t>(parts);
+  for (int k = 0; k <= parts; ++k)
+    out[k] = lattice_coord(axis, refine * n.anchor[axis] + std::uint64_t(k) * s, refine);
+}
+
+template <int D>
+std::vector<NodeId> Tree<D>::leaves() const {
+  std::vector<NodeId> out;
+  out.reserve(leaf_count_);
+  std::vector<NodeId> stack{root()};
+  while (!stack.empty()) {
+    const NodeId n = stack.back();
+    stack.pop_back();
+    if (is_leaf(n)) {
+      out.push_back(n);
+      continue;
+    }
+    for (int k = Dim<D>::children - 1; k >= 0; --k) stack.push_back(child(n, k));
+  }
+  return out;
+}
+
+template <int D>
+NodeId Tree<D>::locate(const Vec<D>& x) const {
+  const Vec<D> y = root_box().clamp(x);
+  NodeId n = root();
+  while (!is_leaf(n)) {
+    const Node<D>& nd = node(n);
+    const std::uint64_t half = cells(nd.level + 1);
+    int k = 0;
+    for (int i = 0; i < D; ++i)
+      if (y[i] >= lattice_coord(i, nd.anchor[i] + half)) k |= 1 << i;
+    n = child(n, k);
+  }
+  return n;
+}
+
+template <int D>
+std::uint64_t morton_key(const std::array<std::uint32_t, D>& anchor) {
+  std::uint64_t key = 0;
+  for (int b = 0; b < Dim<D>::max_depth; ++b)
+    for (int i = 0; i < D; ++i) key |= std::uint64_t{anchor[i] >> b & 1u} << (b * D + i);
+  return key;
+}
+
+template class Tree<2>;
+template class Tree<3>;
+template std::uint64_t morton_key<2>(const std::array<std::uint32_t, 2>&);
+template std::uint64_t morton_key<3>(const std::array<std::uint32_t, 3>&);
+
+}  // namespace cdf

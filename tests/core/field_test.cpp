@@ -1,0 +1,232 @@
+// Invariants 1-6 of DESIGN.md on every leaf, against brute force, in 2D and 3D.
+#include "core/field.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "core/refine.h"
+#include "core/surface_out.h"
+#include "tests/core/field_oracle.h"
+#include "tests/point_sets.h"
+
+namespace cdf::test {
+namespace {
+
+template <class T>
+class FieldTest : public ::testing::Test {};
+using Dims = ::testing::Types<DimTag<2>, DimTag<3>>;
+TYPED_TEST_SUITE(FieldTest, Dims);
+
+template <int D>
+std::vector<std::pair<std::string, PointSet<D>>> inputs() {
+  std::vector<std::pair<std::string, PointSet<D>>> out;
+  for (int n : {1, 2, 7, 100, 1000}) out.emplace_back("uniform" + std::to_string(n), uniform<D>(n, n));
+  out.emplace_back("clustered", clustered<D>(600, 3));
+  out.emplace_back("sphere", on_sphere<D>(500, 4));
+  out.emplace_back("duplicated", duplicated<D>(400, 5));
+  out.emplace_back("lattice", lattice<D>(D == 2 ? 12 : 5));
+  out.emplace_back("objects", two_objects<D>(300, 6));
+  return out;
+}
+
+/// Checks invariants 1-4 on `sampled` leaves against brute force, and 5 on all of them.
+template <int D>
+void check_invariants(const Field<D>& field, std::size_t max_checked, unsigned seed) {
+  const Tree<D>& tree = field.tree();
+  const PointSet<D>& points = field.points();
+  std::vector<NodeId> leaves = tree.leaves();
+  ASSERT_EQ(leaves.size(), tree.leaf_count());
+
+  // Invariant 5: the leaves tile the root once. Along the Morton curve, each leaf starts
+  // exactly where the previous one ends, and together they fill the root's key range.
+  std::uint64_t next = 0;
+  for (NodeId n : leaves) {
+    const Node<D>& nd = tree.node(n);
+    ASSERT_EQ(morton_key<D>(nd.anchor), next);
+    std::uint64_t volume = 1;
+    for (int i = 0; i < D; ++i) volume *= Tree<D>::cells(nd.level);
+    next += volume;
+  }
+  std::uint64_t root_volume = 1;
+  for (int i = 0; i < D; ++i) root_volume *= Tree<D>::cells(0);
+  ASSERT_EQ(next, root_volume);
+
+  std::mt19937_64 rng(seed);
+  std::shuffle(leaves.begin(), leaves.end(), rng);
+  if (leaves.size() > max_checked) leaves.resize(max_checked);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t rank = 0; rank < leaves.size(); ++rank) {
+    const NodeId n = leaves[rank];
+    const BruteCell<D> brute = brute_cell(points, tree, tree.node(n), field.subsamples());
+    // Invariants 1 and 3, bit for bit: a leaf's field depends only on its box and the points.
+    ASSERT_EQ(field.dmin2(n), brute.dmin2);
+    ASSERT_EQ(field.dmax2(n), brute.dmax2);
+    const auto c = field.candidates(n);
+    ASSERT_TRUE(std::equal(c.begin(), c.end(), brute.candidates.begin(), brute.candidates.end()));
+    ASSERT_TRUE(std::is_sorted(c.begin(), c.end()));
+    // The subsampled bound is no looser than the loose one.
+    ASSERT_LE(field.dmax2(n), brute.loose);
+    // Invariant 2 and 3 at samples: corners, centre and random positions in the leaf.
+    const Box<D> b = tree.box(n);
+    std::vector<Vec<D>> samples;
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      Vec<D> x;
+      for (int i = 0; i < D; ++i) x[i] = (k >> i & 1) ? b.hi[i] : b.lo[i];
+      samples.push_back(x);
+    }
+    samples.push_back((b.lo + b.hi) / 2);
+    for (int s = 0; s < 8; ++s) {
+      Vec<D> x;
+      for (int i = 0; i < D; ++i) x[i] = std::clamp(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.lo[i], b.hi[i]);
+      samples.push_back(x);
+    }
+    for (const Vec<D>& x : samples) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& p : points.coords()) best = std::min(best, dist2(p, x));
+      ASSERT_LE(field.dmin2(n), best);
+      ASSERT_LE(best, field.dmax2(n));
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        if (dist2(points[PointId(k)], x) == best) {
+          ASSERT_TRUE(std::binary_search(c.begin(), c.end(), PointId(k)))
+              << "a nearest point of a sample is not a candidate";
+        }
+      }
+    }
+    // Invariant 4: a child's candidates are a subset of every ancestor's (a few leaves' chains).
+    if (rank >= 8) continue;
+    for (NodeId a : ancestry(tree, n)) {
+      const BruteCell<D> up = brute_cell(points, tree, tree.node(a), field.subsamples());
+      ASSERT_TRUE(std::includes(up.candidates.begin(), up.candidates.end(), c.begin(), c.end()));
+      ASSERT_LE(field.dmax2(n), up.dmax2);
+    }
+  }
+}
+
+template <int D>
+Field<D> voronoi_field(const PointSet<D>& pts, double min_leaf, int subsamples) {
+  RefineOptions o;
+  o.min_leaf = min_leaf;
+  o.subsamples = subsamples;
+  return refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, SeveralLocations<D>(pts));
+}
+
+template <int D>
+Field<D> level_field(const PointSet<D>& pts, double min_leaf, int subsamples) {
+  RefineOptions o;
+  o.min_leaf = min_leaf;
+  o.subsamples = subsamples;
+  const std::vector<double> levels{0, 0.05, 0.2};
+  return refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, CrossesLevel(levels));
+}
+
+TYPED_TEST(FieldTest, VoronoiRefinementHoldsTheInvariants) {
+  constexpr int D = TypeParam::value;
+  for (const auto& [name, pts] : inputs<D>())
+    for (int subsamples : {1, 3}) {
+      SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
+      check_invariants(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples), 40, 1);
+    }
+}
+
+TYPED_TEST(FieldTest, LevelRefinementHoldsTheInvariants) {
+  constexpr int D = TypeParam::value;
+  for (const auto& [name, pts] : inputs<D>())
+    for (int subsamples : {1, 2, 5}) {
+      SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
+      check_invariants(level_field(pts, D == 2 ? 0.01 : 0.05, subsamples), 30, 2);
+    }
+}
+
+TYPED_TEST(FieldTest, ObjectRefinementSeparatesObjects) {
+  constexpr int D = TypeParam::value;
+  const PointSet<D> pts = two_objects<D>(200, 9);
+  RefineOptions o;
+  o.min_leaf = 0.02;
+  o.subsamples = 2;
+  const Field<D> f = refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, SeveralObjects<D>(pts));
+  check_invariants(f, 40, 3);
+  // Every leaf larger than the minimum sees one object only.
+  for (NodeId n : f.tree().leaves()) {
+    if (f.tree().side(f.tree().node(n).level) <= o.min_leaf) continue;
+    const auto c = f.candidates(n);
+    for (PointId p : c) ASSERT_EQ(pts.object(p), pts.object(c.front()));
+  }
+}
+
+TYPED_TEST(FieldTest, TwentyThousandPoints) {
+  constexpr int D = TypeParam::value;
+  const PointSet<D> pts = uniform<D>(20000, 11);
+  check_invariants(voronoi_field(pts, D == 2 ? 0.005 : 0.1, 2), 20, 4);
+}
+
+TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
+  constexpr int D = TypeParam::value;
+  for (const auto& [name, pts] : inputs<D>())
+    for (int subsamples : {1, 2}) {
+      SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
+      for (const Field<D>& down : {voronoi_field(pts, D == 2 ? 0.02 : 0.1, subsamples),
+                                   level_field(pts, D == 2 ? 0.02 : 0.1, subsamples)}) {
+        const Field<D> out = compute_surface_out(pts, Tree<D>(down.tree()), subsamples);
+        ASSERT_EQ(out.tree().size(), down.tree().size());
+        for (std::size_t k = 0; k < down.tree().size(); ++k) {
+          const NodeId n = NodeId(k);
+          ASSERT_EQ(out.dmin2(n), down.dmin2(n));
+          ASSERT_EQ(out.dmax2(n), down.dmax2(n));
+          const auto a = out.candidates(n), b = down.candidates(n);
+          ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
+        }
+      }
+    }
+}
+
+TYPED_TEST(FieldTest, CoincidentPointsDoNotDriveRefinement) {
+  constexpr int D = TypeParam::value;
+  std::vector<Vec<D>> same(50, Vec<D>::Constant(0.3));
+  const PointSet<D> pts(std::move(same));
+  const Field<D> f = voronoi_field(pts, 1e-6, 1);
+  EXPECT_EQ(f.tree().leaf_count(), 1u);
+  EXPECT_EQ(f.candidates(Tree<D>::root()).size(), 50u);
+}
+
+TYPED_TEST(FieldTest, VoronoiLeavesAtMinimumSizeOnlyWhereSeveralCandidates) {
+  constexpr int D = TypeParam::value;
+  const PointSet<D> pts = uniform<D>(50, 21);
+  const double h = D == 2 ? 0.01 : 0.05;
+  const Field<D> f = voronoi_field(pts, h, 2);
+  for (NodeId n : f.tree().leaves()) {
+    const double side = f.tree().side(f.tree().node(n).level);
+    if (side > h) {
+      EXPECT_FALSE(SeveralLocations<D>(pts)({f.tree().node(n), {}, f.candidates(n)}));
+    }
+    EXPECT_GT(side, h / 2);
+  }
+}
+
+TYPED_TEST(FieldTest, LimitsFailClearly) {
+  constexpr int D = TypeParam::value;
+  const PointSet<D> pts = uniform<D>(100, 1);
+  RefineOptions o;
+  o.min_leaf = 1e-4;
+  o.max_leaves = 1000;
+  EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)), LimitError);
+  o.max_leaves = std::size_t{1} << 26;
+  o.max_candidates = 10;
+  EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)), LimitError);
+  o.max_candidates = std::size_t{1} << 30;
+  o.min_leaf = 1e-300;
+  EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)), InputError);
+  o.min_leaf = 0;
+  EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)), InputError);
+  o.min_leaf = 0.1;
+  o.subsamples = 0;
+  EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)), InputError);
+  o.subsamples = 1;
+  EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 0}, o, SeveralLocations<D>(pts)), InputError);
+  EXPECT_THROW(refine_root_down(PointSet<D>(), {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)),
+               InputError);
+}
+
+}  // namespace
+}  // namespace cdf::test

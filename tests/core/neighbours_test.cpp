@@ -1,0 +1,66 @@
+#include "core/neighbours.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "tests/point_sets.h"
+
+namespace cdf::test {
+namespace {
+
+template <class T>
+class NeighboursTest : public ::testing::Test {};
+using Dims = ::testing::Types<DimTag<2>, DimTag<3>>;
+TYPED_TEST_SUITE(NeighboursTest, Dims);
+
+/// Brute-force contact in real coordinates: the dyadic root makes every box exact.
+template <int D>
+Contact brute_contact(const Box<D>& a, const Box<D>& b) {
+  int touching = 0;
+  bool same = true;
+  for (int i = 0; i < D; ++i) {
+    if (a.hi[i] < b.lo[i] || b.hi[i] < a.lo[i]) return Contact::none;
+    if (a.hi[i] == b.lo[i] || b.hi[i] == a.lo[i]) ++touching;
+    same = same && a.lo[i] == b.lo[i] && a.hi[i] == b.hi[i];
+  }
+  if (touching == 0) return same ? Contact::same : Contact::none;
+  return touching == 1 ? Contact::face : Contact::corner;
+}
+
+TYPED_TEST(NeighboursTest, EqualABruteForceAdjacencyTestOverAllLeaves) {
+  constexpr int D = TypeParam::value;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Tree<D> t(Vec<D>::Zero(), 1.0);
+    std::mt19937_64 rng(seed);
+    for (int s = 0; s < (D == 2 ? 250 : 120); ++s) {
+      const auto leaves = t.leaves();
+      // Prefer splitting small leaves, so that levels differ sharply between neighbours.
+      const NodeId n = leaves[(rng() % leaves.size() + rng() % leaves.size()) / 2];
+      if (t.node(n).level < 14) t.split(n);
+    }
+    const auto leaves = t.leaves();
+    std::vector<NodeId> got;
+    for (NodeId a : leaves) {
+      for (auto kind : {Neighbourhood::all, Neighbourhood::face, Neighbourhood::corner}) {
+        got.clear();
+        neighbours(t, a, kind, got);
+        std::vector<NodeId> want;
+        for (NodeId b : leaves) {
+          const Contact c = brute_contact(t.box(a), t.box(b));
+          if ((c == Contact::face && kind != Neighbourhood::corner) ||
+              (c == Contact::corner && kind != Neighbourhood::face))
+            want.push_back(b);
+          ASSERT_EQ(contact(t, a, b), c);
+        }
+        std::sort(got.begin(), got.end());
+        std::sort(want.begin(), want.end());
+        ASSERT_EQ(got, want);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cdf::test
