@@ -21,7 +21,7 @@ enum class Method { root_down, surface_out };
 template <int D>
 struct FieldJob {
   Refinement refinement = Refinement::voronoi;
-  std::vector<double> levels;  ///< distances, ascending; used by Refinement::levels
+  std::vector<double> levels;   ///< distances, ascending; used by Refinement::levels
   std::size_t short_limit = 8;  ///< used by Refinement::short_lists
   Method method = Method::root_down;
   std::optional<Cube<D>> root;  ///< default_root(points, largest level) when empty

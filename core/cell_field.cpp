@@ -21,12 +21,38 @@ template <int D>
 CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const PointId> in,
                                       std::vector<PointId>& out) {
   assert(!in.empty());
-  const int n = parts_;
-  const int stride = n + 1;
-  for (int i = 0; i < D; ++i) tree_.sub_edges(cell, i, n, &edges_[i * stride]);
-  std::fill(best_.begin(), best_.end(), std::numeric_limits<double>::infinity());
+  const int stride = parts_ + 1;
+  for (int i = 0; i < D; ++i) tree_.sub_edges(cell, i, parts_, &edges_[i * stride]);
   mind2_.resize(in.size());
+  // The common splits get a loop the compiler can unroll; any other count takes the general one.
+  CellBounds b;
+  switch (parts_) {
+    case 1:
+      b = bound<1>(in);
+      break;
+    case 2:
+      b = bound<2>(in);
+      break;
+    case 3:
+      b = bound<3>(in);
+      break;
+    default:
+      b = bound<0>(in);
+      break;
+  }
+  for (std::size_t c = 0; c < in.size(); ++c)
+    if (mind2_[c] <= b.dmax2) out.push_back(in[c]);
+  return b;
+}
 
+template <int D>
+template <int N>
+CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
+  const int n = N > 0 ? N : parts_;
+  const int stride = n + 1;
+  double* best = best_.data();
+  double* terms = terms_.data();
+  std::fill(best_.begin(), best_.end(), std::numeric_limits<double>::infinity());
   double dmin2 = std::numeric_limits<double>::infinity();
   for (std::size_t c = 0; c < in.size(); ++c) {
     const Vec<D>& p = points_[in[c]];
@@ -34,31 +60,28 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
     for (int i = 0; i < D; ++i) {
       const double* e = &edges_[i * stride];
       m += axis_min_dist2(p[i], e[0], e[n]);
-      for (int j = 0; j < n; ++j) terms_[i * n + j] = axis_max_dist2(p[i], e[j], e[j + 1]);
+      for (int j = 0; j < n; ++j) terms[i * n + j] = axis_max_dist2(p[i], e[j], e[j + 1]);
     }
     mind2_[c] = m;
     dmin2 = std::min(dmin2, m);
-    // Sub-box (j0, j1[, j2]) is best_[j0 + n * (j1 + n * j2)]; its terms are summed in axis
+    // Sub-box (j0, j1[, j2]) is best[j0 + n * (j1 + n * j2)]; its terms are summed in axis
     // order, as max_dist2 does, so a one-part split reproduces the loose bound bit for bit.
     if constexpr (D == 2) {
       for (int j1 = 0; j1 < n; ++j1)
         for (int j0 = 0; j0 < n; ++j0) {
-          double& b = best_[j0 + n * j1];
-          b = std::min(b, terms_[j0] + terms_[n + j1]);
+          double& b = best[j0 + n * j1];
+          b = std::min(b, terms[j0] + terms[n + j1]);
         }
     } else {
       for (int j2 = 0; j2 < n; ++j2)
         for (int j1 = 0; j1 < n; ++j1)
           for (int j0 = 0; j0 < n; ++j0) {
-            double& b = best_[j0 + n * (j1 + n * j2)];
-            b = std::min(b, terms_[j0] + terms_[n + j1] + terms_[2 * n + j2]);
+            double& b = best[j0 + n * (j1 + n * j2)];
+            b = std::min(b, terms[j0] + terms[n + j1] + terms[2 * n + j2]);
           }
     }
   }
-  const double dmax2 = *std::max_element(best_.begin(), best_.end());
-  for (std::size_t c = 0; c < in.size(); ++c)
-    if (mind2_[c] <= dmax2) out.push_back(in[c]);
-  return {dmin2, dmax2};
+  return {dmin2, *std::max_element(best_.begin(), best_.end())};
 }
 
 template class CellEvaluator<2>;

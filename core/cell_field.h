@@ -42,6 +42,10 @@ class CellEvaluator {
   int subsamples() const { return parts_; }
 
  private:
+  /// dmin2, dmax2 and mind2_ over `in`, for N parts per axis (0: parts_, not known statically).
+  template <int N>
+  CellBounds bound(std::span<const PointId> in);
+
   const PointSet<D>& points_;
   const Tree<D>& tree_;
   int parts_;

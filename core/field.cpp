@@ -55,19 +55,22 @@ void Field<D>::finish() {
     dmax2_[n] = hi;
     count_[n] = 0;
   }
-  tree_.shrink_to_fit();
-  pool_.shrink_to_fit();
-  dmin2_.shrink_to_fit();
-  dmax2_.shrink_to_fit();
-  begin_.shrink_to_fit();
-  count_.shrink_to_fit();
+}
+
+template <int D>
+void Field<D>::reserve(std::size_t nodes, std::size_t candidates) {
+  tree_.reserve(nodes);
+  dmin2_.reserve(nodes);
+  dmax2_.reserve(nodes);
+  begin_.reserve(nodes);
+  count_.reserve(nodes);
+  pool_.reserve(candidates);
 }
 
 template <int D>
 std::size_t Field<D>::bytes() const {
-  return tree_.bytes() + dmin2_.capacity() * sizeof(double) +
-         dmax2_.capacity() * sizeof(double) + begin_.capacity() * sizeof(std::uint32_t) +
-         count_.capacity() * sizeof(std::uint32_t) + pool_.capacity() * sizeof(PointId);
+  const std::size_t per_node = sizeof(Node<D>) + 2 * sizeof(double) + 2 * sizeof(std::uint32_t);
+  return tree_.size() * per_node + pool_.size() * sizeof(PointId);
 }
 
 template class Field<2>;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/cell_field.h"
+#include "core/huge_page_allocator.h"
 #include "core/point_set.h"
 #include "core/tree.h"
 
@@ -37,26 +38,30 @@ class Field {
   }
   /// Candidates stored over all leaves.
   std::size_t candidate_count() const { return pool_.size(); }
-  /// Bytes held by the tree, the per-node arrays and the pool.
+  /// Bytes in use by the tree, the per-node arrays and the pool. Reserved address space that
+  /// was never written is not counted: the kernel gives it no memory.
   std::size_t bytes() const;
+  /// Reserves address space for a build, so that growing never copies; untouched, it costs
+  /// no memory.
+  void reserve(std::size_t nodes, std::size_t candidates);
 
   /// Splits a leaf, making room for its children's field; the parent's candidates stay until
   /// the children are assigned (they are the input to evaluate them).
   NodeId split(NodeId leaf);
   /// Sets a leaf's field, appending its candidates to the pool.
   void assign(NodeId leaf, CellBounds bounds, std::span<const PointId> candidates);
-  /// Aggregates internal nodes from their children and releases spare capacity.
+  /// Aggregates internal nodes from their children.
   void finish();
 
  private:
   const PointSet<D>* points_;
   Tree<D> tree_;
   int subsamples_;
-  std::vector<double> dmin2_;
-  std::vector<double> dmax2_;
-  std::vector<std::uint32_t> begin_;
-  std::vector<std::uint32_t> count_;
-  std::vector<PointId> pool_;
+  BulkVector<double> dmin2_;
+  BulkVector<double> dmax2_;
+  BulkVector<std::uint32_t> begin_;
+  BulkVector<std::uint32_t> count_;
+  BulkVector<PointId> pool_;
 };
 
 extern template class Field<2>;

@@ -13,7 +13,9 @@ void put_real(std::string& s, double v) {
   s.append(buf, n);
 }
 
-void put_uint(std::string& s, std::uint64_t v) { s += std::to_string(v); }
+void put_uint(std::string& s, std::uint64_t v) {
+  s += std::to_string(v);
+}
 
 }  // namespace
 

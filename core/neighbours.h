@@ -44,8 +44,7 @@ void for_each_leaf_meeting(const Tree<D>& tree, const std::array<std::uint64_t, 
     const Node<D>& nd = tree.node(n);
     const std::uint64_t s = Tree<D>::cells(nd.level);
     bool meets = true;
-    for (int i = 0; i < D; ++i)
-      meets = meets && nd.anchor[i] <= hi[i] && lo[i] <= nd.anchor[i] + s;
+    for (int i = 0; i < D; ++i) meets = meets && nd.anchor[i] <= hi[i] && lo[i] <= nd.anchor[i] + s;
     if (!meets) continue;
     if (nd.is_leaf()) {
       fn(n);

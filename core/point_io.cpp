@@ -29,8 +29,8 @@ PointSet<D> read_points(std::istream& in, const std::string& name) {
                        std::to_string(D) + " coordinates and an optional object id");
     if (columns == 0) columns = fields.size();
     if (fields.size() != columns)
-      throw InputError(where + ": " + std::to_string(fields.size()) + " fields where earlier lines have " +
-                       std::to_string(columns));
+      throw InputError(where + ": " + std::to_string(fields.size()) +
+                       " fields where earlier lines have " + std::to_string(columns));
     Vec<D> p;
     for (int i = 0; i < D; ++i) p[i] = parse_real(fields[i], where);
     coords.push_back(p);

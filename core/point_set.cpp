@@ -16,7 +16,8 @@ PointSet<D>::PointSet(std::vector<Vec<D>> coords, std::vector<std::uint32_t> obj
   if (coords_.size() > UINT32_MAX) throw InputError("point set: more than 2^32 - 1 points");
   for (std::size_t i = 0; i < coords_.size(); ++i)
     if (!coords_[i].allFinite())
-      throw InputError("point set: point " + std::to_string(i) + " has a NaN or infinite coordinate");
+      throw InputError("point set: point " + std::to_string(i) +
+                       " has a NaN or infinite coordinate");
 }
 
 template <int D>

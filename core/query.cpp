@@ -9,7 +9,8 @@ namespace cdf {
 template <int D>
 Closest closest(const Field<D>& field, const std::type_identity_t<Vec<D>>& x) {
   if (!x.allFinite()) throw InputError("query: the position is not finite");
-  if (!field.tree().root_box().contains(x)) throw InputError("query: the position is outside the root");
+  if (!field.tree().root_box().contains(x))
+    throw InputError("query: the position is outside the root");
   Closest out{std::numeric_limits<double>::infinity(), {}};
   for (PointId p : field.candidates(field.tree().locate(x))) {
     const double d2 = dist2(field.points()[p], x);

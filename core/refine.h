@@ -4,6 +4,7 @@
 /// until it is no larger than the minimum leaf size.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -107,6 +108,9 @@ Field<D> refine_root_down(const PointSet<D>& points, const Cube<D>& root,
   Tree<D> tree(root.lo, root.side);
   validate(options, root.side, Tree<D>::max_depth);
   Field<D> field(points, std::move(tree), options.subsamples);
+  // Measured fields have 30 to 200 leaves per point; the reserve is address space only.
+  const std::size_t leaves = std::min(options.max_leaves, points.size() * 16 * Dim<D>::children);
+  field.reserve(leaves + leaves / (Dim<D>::children - 1) + 1, 4 * leaves);
   std::vector<PointId> all(points.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = PointId(i);
   detail::RootDown<D, Predicate>(field, options, split).run(all);

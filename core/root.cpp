@@ -25,7 +25,8 @@ Cube<D> parse_root(const std::string& text) {
   if (v.size() != D + 1)
     throw InputError("--root: expected " + std::to_string(D + 1) +
                      " numbers (the lower corner, then the side), got " + std::to_string(v.size()));
-  if (!(v[D] > 0)) throw InputError("--root: the side must be positive, not " + std::to_string(v[D]));
+  if (!(v[D] > 0))
+    throw InputError("--root: the side must be positive, not " + std::to_string(v[D]));
   Cube<D> c;
   for (int i = 0; i < D; ++i) c.lo[i] = v[i];
   c.side = v[D];

@@ -17,7 +17,7 @@ struct LeafGraph {
   std::vector<std::uint32_t> adjacency_begin;
   std::vector<std::uint32_t> adjacency;  ///< leaf ranks
   std::vector<std::uint32_t> points_begin;
-  std::vector<PointId> points;  ///< by leaf: the points whose clamped position it contains
+  std::vector<PointId> points;       ///< by leaf: the points whose clamped position it contains
   std::vector<std::uint32_t> below;  ///< per node: how many points its subtree holds
 
   LeafGraph(const Tree<D>& tree, const PointSet<D>& pts) : leaves(tree.leaves()) {

@@ -16,6 +16,7 @@ Tree<D>::Tree(const Vec<D>& lo, double side) : root_lo_(lo), root_side_(side) {
                      std::to_string(side));
   if (!(lo.array() + side).allFinite()) throw InputError("root: the upper corner overflows");
   nodes_.push_back(Node<D>{{}, 0, 0});
+  for (int level = 0; level <= max_depth; ++level) sides_[level] = std::ldexp(side, -level);
 }
 
 template <int D>
@@ -37,16 +38,16 @@ NodeId Tree<D>::split(NodeId n) {
 }
 
 template <int D>
-double Tree<D>::side(int level) const {
-  return std::ldexp(root_side_, -level);
-}
-
-template <int D>
 double Tree<D>::lattice_coord(int axis, std::uint64_t t, std::uint64_t refine) const {
   // t and the denominator are exact doubles (< 2^53) and the quotient is correctly rounded, so
   // the map is monotone in t and exact wherever t / denominator is a dyadic number.
-  const double denominator = static_cast<double>(refine << max_depth);
-  return root_lo_[axis] + root_side_ * (static_cast<double>(t) / denominator);
+  // A power-of-two denominator divides exactly, so multiplying by its exact reciprocal is
+  // bit-identical and spares a division on the hot path.
+  const std::uint64_t denominator = refine << max_depth;
+  const double q = (denominator & (denominator - 1)) == 0
+                       ? static_cast<double>(t) * (1.0 / static_cast<double>(denominator))
+                       : static_cast<double>(t) / static_cast<double>(denominator);
+  return root_lo_[axis] + root_side_ * q;
 }
 
 template <int D>

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/box.h"
+#include "core/huge_page_allocator.h"
 #include "core/types.h"
 
 namespace cdf {
@@ -34,9 +35,7 @@ class Tree {
   Tree(const Vec<D>& lo, double side);
 
   std::size_t size() const { return nodes_.size(); }
-  /// Bytes held by the node pool.
-  std::size_t bytes() const { return nodes_.capacity() * sizeof(Node<D>); }
-  void shrink_to_fit() { nodes_.shrink_to_fit(); }
+  void reserve(std::size_t nodes) { nodes_.reserve(nodes); }
   std::size_t leaf_count() const { return leaf_count_; }
   const Node<D>& node(NodeId n) const { return nodes_[index(n)]; }
   bool is_leaf(NodeId n) const { return node(n).is_leaf(); }
@@ -54,7 +53,7 @@ class Tree {
   /// Edge length of a cell at `level`, in units of the finest cell.
   static std::uint64_t cells(int level) { return std::uint64_t{1} << (max_depth - level); }
   /// Edge length of a cell at `level`.
-  double side(int level) const;
+  double side(int level) const { return sides_[level]; }
   /// The box of a node. Every coordinate comes from lattice_coord, so neighbours share their
   /// faces bit for bit and a child's box lies inside its parent's in floating point too.
   Box<D> box(const Node<D>& n) const;
@@ -74,7 +73,8 @@ class Tree {
  private:
   Vec<D> root_lo_;
   double root_side_;
-  std::vector<Node<D>> nodes_;
+  std::array<double, max_depth + 1> sides_;
+  BulkVector<Node<D>> nodes_;
   std::size_t leaf_count_ = 1;
 };
 

@@ -27,7 +27,11 @@ enum class NodeId : std::uint32_t {};
 /// Index of a point in a PointSet, in input order.
 enum class PointId : std::uint32_t {};
 
-constexpr std::uint32_t index(NodeId n) { return static_cast<std::uint32_t>(n); }
-constexpr std::uint32_t index(PointId p) { return static_cast<std::uint32_t>(p); }
+constexpr std::uint32_t index(NodeId n) {
+  return static_cast<std::uint32_t>(n);
+}
+constexpr std::uint32_t index(PointId p) {
+  return static_cast<std::uint32_t>(p);
+}
 
 }  // namespace cdf

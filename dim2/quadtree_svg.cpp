@@ -36,7 +36,8 @@ void write_quadtree_svg(const Field<2>& field, std::ostream& out) {
   for (NodeId n : leaves) far = std::max(far, std::sqrt(field.dmin2(n)));
   char buf[256];
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size
-      << "\" viewBox=\"0 0 " << size << ' ' << size << "\">\n<g stroke=\"#c0392b\" stroke-width=\"0.4\">\n";
+      << "\" viewBox=\"0 0 " << size << ' ' << size
+      << "\">\n<g stroke=\"#c0392b\" stroke-width=\"0.4\">\n";
   for (NodeId n : leaves) {
     const Box<2> b = tree.box(n);
     const double t = far > 0 ? std::sqrt(field.dmin2(n)) / far : 0;

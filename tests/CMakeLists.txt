@@ -7,3 +7,19 @@ add_executable(cdf_tests
 target_link_libraries(cdf_tests PRIVATE cdf::algorithms GTest::gtest_main cdf_warnings)
 target_include_directories(cdf_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(cdf_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:cdfmesh>)
+
+# VTK's Python module comes with Debian's python3-vtk9, for the system interpreter.
+find_program(CDF_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME vtu_reads_back_in_vtk
+         COMMAND ${CDF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/vtu_check.py $<TARGET_FILE:cdfmesh>)
+
+# The installed package is only meaningful for an uninstrumented build.
+if(NOT CDF_SANITIZE)
+  add_test(NAME install_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run.cmake)
+endif()

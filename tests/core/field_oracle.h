@@ -49,8 +49,8 @@ BruteCell<D> brute_cell(const PointSet<D>& points, const Tree<D>& tree, const No
     tree.sub_edges(node, i, parts, edges[i].data());
   }
   const Box<D> box = tree.box(node);
-  BruteCell<D> out{std::numeric_limits<double>::infinity(), 0,
-                   std::numeric_limits<double>::infinity(), {}};
+  BruteCell<D> out{
+      std::numeric_limits<double>::infinity(), 0, std::numeric_limits<double>::infinity(), {}};
   int boxes = 1;
   for (int i = 0; i < D; ++i) boxes *= parts;
   for (int s = 0; s < boxes; ++s) {

@@ -22,7 +22,8 @@ TYPED_TEST_SUITE(FieldTest, Dims);
 template <int D>
 std::vector<std::pair<std::string, PointSet<D>>> inputs() {
   std::vector<std::pair<std::string, PointSet<D>>> out;
-  for (int n : {1, 2, 7, 100, 1000}) out.emplace_back("uniform" + std::to_string(n), uniform<D>(n, n));
+  for (int n : {1, 2, 7, 100, 1000})
+    out.emplace_back("uniform" + std::to_string(n), uniform<D>(n, n));
   out.emplace_back("clustered", clustered<D>(600, 3));
   out.emplace_back("sphere", on_sphere<D>(500, 4));
   out.emplace_back("duplicated", duplicated<D>(400, 5));
@@ -79,7 +80,8 @@ void check_invariants(const Field<D>& field, std::size_t max_checked, unsigned s
     samples.push_back((b.lo + b.hi) / 2);
     for (int s = 0; s < 8; ++s) {
       Vec<D> x;
-      for (int i = 0; i < D; ++i) x[i] = std::clamp(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.lo[i], b.hi[i]);
+      for (int i = 0; i < D; ++i)
+        x[i] = std::clamp(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.lo[i], b.hi[i]);
       samples.push_back(x);
     }
     for (const Vec<D>& x : samples) {
@@ -145,7 +147,8 @@ TYPED_TEST(FieldTest, ObjectRefinementSeparatesObjects) {
   RefineOptions o;
   o.min_leaf = 0.02;
   o.subsamples = 2;
-  const Field<D> f = refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, SeveralObjects<D>(pts));
+  const Field<D> f =
+      refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, SeveralObjects<D>(pts));
   check_invariants(f, 40, 3);
   // Every leaf larger than the minimum sees one object only.
   for (NodeId n : f.tree().leaves()) {

@@ -53,8 +53,7 @@ TEST(PointIoTest, BadInputNamesFileLineAndProblem) {
   EXPECT_EQ(error_of<2>("1 2\n1 2 3 4\n"),
             "pts.txt:2: 4 fields; expected 2 coordinates and an optional object id");
   EXPECT_EQ(error_of<2>("1 2\n1 2 3\n"), "pts.txt:2: 3 fields where earlier lines have 2");
-  EXPECT_EQ(error_of<2>("1 2 -1\n"),
-            "pts.txt:1: '-1' is not a whole number from 0 to 4294967295");
+  EXPECT_EQ(error_of<2>("1 2 -1\n"), "pts.txt:1: '-1' is not a whole number from 0 to 4294967295");
   EXPECT_EQ(error_of<2>("# nothing\n\n"), "pts.txt: no points");
   EXPECT_EQ(error_of<2>("x y\n"), "pts.txt: no points");
   EXPECT_EQ(error_of<3>("1 2\n"),

@@ -46,8 +46,8 @@ TYPED_TEST(QueryTest, AnswersEqualBruteForce) {
   o.subsamples = 2;
   for (const PointSet<D>& pts : {uniform<D>(300, 1), clustered<D>(300, 2), duplicated<D>(200, 3),
                                  lattice<D>(D == 2 ? 9 : 4), on_sphere<D>(D == 2 ? 200 : 100, 5)}) {
-    const Field<D> f = refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o,
-                                        ManyCandidates<D>(pts, 8));
+    const Field<D> f =
+        refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, ManyCandidates<D>(pts, 8));
     expect_brute_force_answers(pts, f, 7);
   }
 }

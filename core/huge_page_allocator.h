@@ -1,0 +1,55 @@
+/// @file
+/// An allocator for the field's bulk arrays that asks the kernel for transparent huge pages.
+/// Building a field touches hundreds of megabytes of fresh memory; with 4 KiB pages the page
+/// faults cost more than the arithmetic (measured: 2.4x the build time on a 3.6M-leaf field).
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace cdf {
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t huge_page = std::size_t{2} << 20;
+
+  HugePageAllocator() = default;
+  template <class U>
+  explicit HugePageAllocator(const HugePageAllocator<U>&) {}
+
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < huge_page) {
+      if (void* p = std::malloc(bytes)) return static_cast<T*>(p);
+      throw std::bad_alloc();
+    }
+    const std::size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+    void* p = std::aligned_alloc(huge_page, rounded);
+    if (!p) throw std::bad_alloc();
+#if defined(MADV_HUGEPAGE)
+    madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves ordinary pages
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t) {
+    std::free(p);
+  }
+
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+};
+
+/// The vector type of the field's bulk storage.
+template <class T>
+using BulkVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace cdf

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# One-step set-up on a fresh Debian 12 machine, as root:
+#   bash setup.sh demo   installs what is missing, builds, runs the built-in default case
+#   bash setup.sh test   installs what is missing, builds, runs the test suite, then builds and
+#                        runs it again under AddressSanitizer and UndefinedBehaviorSanitizer
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(cmake g++ make libeigen3-dev libboost-program-options-dev libgtest-dev
+          libbenchmark-dev python3 python3-vtk9)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+fi
+
+jobs=$(nproc)
+case "${1:-}" in
+  demo)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+    cmake --build build -j "$jobs"
+    build/apps/cdfmesh case field-circle --out demo
+    ;;
+  test)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+    cmake --build build -j "$jobs"
+    (cd build && ctest -j "$jobs" --output-on-failure)
+    # The same suite with sanitizers and assertions; -O1 keeps it within a few minutes.
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+      -DCDF_SANITIZE=ON -DCDF_BUILD_BENCH=OFF > /dev/null
+    cmake --build build-sanitize -j "$jobs"
+    (cd build-sanitize && ctest -j "$jobs" --output-on-failure)
+    ;;
+  *)
+    echo "usage: bash setup.sh demo|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The command line's contract: outputs on success, and for bad input one line on stderr, exit
+# status 2 and no output file. Usage: cli_test.sh PATH/TO/cdfmesh
+set -u
+cdfmesh=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0 failed=0
+pass() { passed=$((passed + 1)); }
+fail() { echo "FAIL: $1"; failed=$((failed + 1)); }
+
+printf 'x,y\n0,0\n1,0\n0,1\n1,1\n0.3,0.6\n' > "$work/p2.txt"
+printf '0 0 0\n1 0 0\n0 1 0\n0 0 1\n0.3 0.3 0.3\n' > "$work/p3.txt"
+printf '0 0 0 0\n1 0 0 0\n0 1 1 1\n1 1 1 1\n' > "$work/objects.txt"
+
+# Expect exit 2, exactly one line on stderr matching a pattern, and no output written.
+bad() {
+  local name=$1 pattern=$2; shift 2
+  rm -f "$work/out.csv"
+  "$cdfmesh" "$@" > "$work/stdout" 2> "$work/stderr"
+  local rc=$?
+  if [ $rc -ne 2 ]; then fail "$name: exit $rc, expected 2"; return; fi
+  if [ "$(wc -l < "$work/stderr")" -ne 1 ]; then fail "$name: stderr is not one line: $(cat "$work/stderr")"; return; fi
+  if ! grep -q -- "$pattern" "$work/stderr"; then fail "$name: '$(cat "$work/stderr")' lacks '$pattern'"; return; fi
+  if [ -e "$work/out.csv" ] || ls "$work" | grep -q 'tmp~'; then fail "$name: partial output left"; return; fi
+  pass
+}
+
+field() { echo field --out-leaves "$work/out.csv" "$@"; }
+
+# Success paths.
+if "$cdfmesh" field --points "$work/p2.txt" --min-leaf 0.05 --out-leaves "$work/a.csv" \
+     --out-vtu "$work/a.vtu" --out-svg "$work/a.svg" &&
+   "$cdfmesh" field --points "$work/p2.txt" --min-leaf 0.05 --method surface-out \
+     --out-leaves "$work/b.csv"; then
+  head -1 "$work/a.csv" | grep -qx 'level,x0,y0,side,dmin2,dmax2,ncand,candidates' && pass || fail "2D leaves header"
+  cmp -s "$work/a.csv" "$work/b.csv" && pass || fail "root-down and surface-out leaves differ"
+  grep -q '<svg' "$work/a.svg" && pass || fail "svg written"
+  grep -q 'NumberOfCells' "$work/a.vtu" && pass || fail "vtu written"
+else
+  fail "2D field run"
+fi
+if "$cdfmesh" field --dim 3 --points "$work/p3.txt" --min-leaf 0.2 --levels 0.3 --subsamples 3 \
+     --out-leaves "$work/c.csv" --out-vtu "$work/c.vtu"; then
+  head -1 "$work/c.csv" | grep -qx 'level,x0,y0,z0,side,dmin2,dmax2,ncand,candidates' && pass || fail "3D leaves header"
+else
+  fail "3D field run"
+fi
+"$cdfmesh" field --dim 3 --points "$work/objects.txt" --refine objects --min-leaf 0.2 \
+  --out-leaves "$work/d.csv" && pass || fail "objects refinement"
+[ "$("$cdfmesh" query --points "$work/p2.txt" --at 0.5,0 | tail -1)" = "0.25,0 1" ] && pass || fail "query ties"
+[ "$("$cdfmesh" query --dim 3 --points "$work/p3.txt" --at 0,0,0.1 | tail -1)" = "0.010000000000000002,0" ] && pass || fail "query 3D"
+"$cdfmesh" --version | grep -q '^cdfmesh [0-9]' && pass || fail "--version"
+"$cdfmesh" --help > /dev/null && "$cdfmesh" field --help > /dev/null && pass || fail "--help"
+"$cdfmesh" case --list | grep -q '^field-circle' && pass || fail "case --list"
+"$cdfmesh" case field-circle --out "$work/case" > /dev/null && [ -s "$work/case/leaves.csv" ] &&
+  [ -s "$work/case/field.vtu" ] && [ -s "$work/case/field.svg" ] && pass || fail "case field-circle"
+
+# Bad input.
+printf '0 0\n1 x\n' > "$work/unparsable.txt"
+printf '0 0\nnan 1\n' > "$work/nan.txt"
+printf '0 0\n1 inf\n' > "$work/inf.txt"
+printf '0 0\n1 1 1 1\n' > "$work/columns.txt"
+printf '# nothing\n\n' > "$work/empty.txt"
+bad "missing file" "cannot open" $(field --points "$work/none.txt" --min-leaf 0.1)
+bad "unparsable number" "unparsable.txt:2: 'x' is not a number" $(field --points "$work/unparsable.txt" --min-leaf 0.1)
+bad "nan" "nan.txt:2: 'nan' is not a finite number" $(field --points "$work/nan.txt" --min-leaf 0.1)
+bad "inf" "inf.txt:2: 'inf' is not a finite number" $(field --points "$work/inf.txt" --min-leaf 0.1)
+bad "column count" "columns.txt:2: 4 fields" $(field --points "$work/columns.txt" --min-leaf 0.1)
+bad "empty point set" "empty.txt: no points" $(field --points "$work/empty.txt" --min-leaf 0.1)
+bad "degenerate root" "side must be positive" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0,0)
+bad "non-finite root" "--root: 'inf' is not a finite number" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0,inf)
+bad "root count" "--root: expected 3 numbers" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0)
+bad "zero min-leaf" "--min-leaf: must be a positive" $(field --points "$work/p2.txt" --min-leaf 0)
+bad "negative min-leaf" "--min-leaf: must be a positive" $(field --points "$work/p2.txt" --min-leaf -1)
+bad "nan min-leaf" "--min-leaf: 'nan' is not a finite number" $(field --points "$work/p2.txt" --min-leaf nan)
+bad "tiny min-leaf" "needs more than 31 levels" $(field --points "$work/p2.txt" --min-leaf 1e-300)
+bad "zero subsamples" "--subsamples: must be a whole number from 1 to 64" $(field --points "$work/p2.txt" --min-leaf 0.1 --subsamples 0)
+bad "negative level" "level 1 is negative" $(field --points "$work/p2.txt" --min-leaf 0.1 --levels -1,2)
+bad "unsorted levels" "levels must be increasing" $(field --points "$work/p2.txt" --min-leaf 0.1 --levels 2,1)
+bad "leaf limit" "more than 10 leaves" $(field --points "$work/p2.txt" --min-leaf 0.001 --max-leaves 10)
+bad "levels refinement without levels" "needs --levels" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine levels)
+bad "objects without ids" "needs an object id column" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine objects)
+bad "unknown refinement" "--refine: must be" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine nope)
+bad "unknown method" "--method: must be" $(field --points "$work/p2.txt" --min-leaf 0.1 --method sideways)
+bad "bad dimension" "--dim: must be 2 or 3" $(field --points "$work/p2.txt" --min-leaf 0.1 --dim 4)
+bad "3D svg" "pictures are drawn in 2D only" $(field --dim 3 --points "$work/p3.txt" --min-leaf 0.5 --out-svg "$work/x.svg")
+bad "missing option" "min-leaf" $(field --points "$work/p2.txt")
+bad "unknown option" "unrecognised\|unrecognized" $(field --points "$work/p2.txt" --min-leaf 0.1 --frobnicate 1)
+bad "unwritable output" "cannot open for writing" field --points "$work/p2.txt" --min-leaf 0.1 --out-leaves /nonexistent/dir/out.csv
+bad "query outside root" "outside --root" query --points "$work/p2.txt" --root 0,0,1 --at 5,5
+bad "query coordinates" "--at: expected 2 coordinates" query --points "$work/p2.txt" --at 1,2,3
+bad "unknown case" "no case named" case nosuch --out "$work/nosuch"
+bad "unknown command" "unknown command" frobnicate
+[ -e "$work/x.svg" ] && fail "3D svg left a file" || pass
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
