@@ -31,6 +31,7 @@ FieldCase eight_points_voronoi() {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Vec<2>> pts;
+  pts.reserve(8);
   for (int k = 0; k < 8; ++k) pts.emplace_back(u(rng), u(rng));
   FieldCase c{"field-voronoi",
               "thesis Fig. 3.6: eight points in the unit square, every cell with several "

@@ -10,11 +10,11 @@ template <int D>
 CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, int subsamples)
     : points_(points), tree_(tree), parts_(subsamples) {
   assert(subsamples >= 1 && subsamples <= max_subsamples);
-  int boxes = 1;
-  for (int i = 0; i < D; ++i) boxes *= parts_;
+  std::size_t boxes = 1;
+  for (int i = 0; i < D; ++i) boxes *= std::size_t(parts_);
   best_.resize(boxes);
-  edges_.resize(D * (parts_ + 1));
-  terms_.resize(D * parts_);
+  edges_.resize(std::size_t(D) * (parts_ + 1));
+  terms_.resize(std::size_t(D) * parts_);
 }
 
 template <int D>
@@ -22,7 +22,7 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
                                       std::vector<PointId>& out) {
   assert(!in.empty());
   const int stride = parts_ + 1;
-  for (int i = 0; i < D; ++i) tree_.sub_edges(cell, i, parts_, &edges_[i * stride]);
+  for (int i = 0; i < D; ++i) tree_.sub_edges(cell, i, parts_, &edges_[std::size_t(i) * stride]);
   mind2_.resize(in.size());
   // The common splits get a loop the compiler can unroll; any other count takes the general one.
   CellBounds b;
@@ -58,7 +58,7 @@ CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
     const Vec<D>& p = points_[in[c]];
     double m = 0;
     for (int i = 0; i < D; ++i) {
-      const double* e = &edges_[i * stride];
+      const double* e = &edges_[std::size_t(i) * stride];
       m += axis_min_dist2(p[i], e[0], e[n]);
       for (int j = 0; j < n; ++j) terms[i * n + j] = axis_max_dist2(p[i], e[j], e[j + 1]);
     }
@@ -67,18 +67,21 @@ CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
     // Sub-box (j0, j1[, j2]) is best[j0 + n * (j1 + n * j2)]; its terms are summed in axis
     // order, as max_dist2 does, so a one-part split reproduces the loose bound bit for bit.
     if constexpr (D == 2) {
-      for (int j1 = 0; j1 < n; ++j1)
+      for (int j1 = 0; j1 < n; ++j1) {
         for (int j0 = 0; j0 < n; ++j0) {
           double& b = best[j0 + n * j1];
           b = std::min(b, terms[j0] + terms[n + j1]);
         }
+      }
     } else {
-      for (int j2 = 0; j2 < n; ++j2)
-        for (int j1 = 0; j1 < n; ++j1)
+      for (int j2 = 0; j2 < n; ++j2) {
+        for (int j1 = 0; j1 < n; ++j1) {
           for (int j0 = 0; j0 < n; ++j0) {
             double& b = best[j0 + n * (j1 + n * j2)];
             b = std::min(b, terms[j0] + terms[n + j1] + terms[2 * n + j2]);
           }
+        }
+      }
     }
   }
   return {dmin2, *std::max_element(best_.begin(), best_.end())};

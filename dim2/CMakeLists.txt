@@ -1,4 +1,2 @@
-cdf_add_library(dim2
-  SOURCES generators.cpp quadtree_svg.cpp
-  HEADERS generators.h quadtree_svg.h
-  DEPENDS cdf::core)
+cdf_add_library(dim2 SOURCES generators.cpp quadtree_svg.cpp HEADERS
+                    generators.h quadtree_svg.h DEPENDS cdf::core)

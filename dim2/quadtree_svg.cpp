@@ -28,7 +28,7 @@ std::string ramp(double t) {
 void write_quadtree_svg(const Field<2>& field, std::ostream& out) {
   const Tree<2>& tree = field.tree();
   const double size = 800, scale = size / tree.root_side();
-  const Vec<2> lo = tree.root_lo();
+  const Vec<2>& lo = tree.root_lo();
   const auto sx = [&](double x) { return (x - lo[0]) * scale; };
   const auto sy = [&](double y) { return size - (y - lo[1]) * scale; };
   const auto leaves = tree.leaves();

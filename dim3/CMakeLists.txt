@@ -1,4 +1,1 @@
-cdf_add_library(dim3
-  SOURCES generators.cpp
-  HEADERS generators.h
-  DEPENDS cdf::core)
+cdf_add_library(dim3 SOURCES generators.cpp HEADERS generators.h DEPENDS cdf::core)

@@ -22,12 +22,14 @@ PointSet<3> torus_points(const Vec<3>& centre, double major, double minor, int n
   const int around = std::max(3, int(std::lround(std::sqrt(n * major / minor))));
   const int tube = std::max(3, n / around);
   std::vector<Vec<3>> pts;
-  for (int i = 0; i < around; ++i)
+  pts.reserve(std::size_t(around) * tube);
+  for (int i = 0; i < around; ++i) {
     for (int j = 0; j < tube; ++j) {
       const double u = 2 * std::numbers::pi * i / around, v = 2 * std::numbers::pi * j / tube;
       const double w = major + minor * std::cos(v);
       pts.push_back(centre + Vec<3>(w * std::cos(u), w * std::sin(u), minor * std::sin(v)));
     }
+  }
   return PointSet<3>(std::move(pts));
 }
 
