@@ -87,6 +87,97 @@ CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
   return {dmin2, *std::max_element(best_.begin(), best_.end())};
 }
 
+template <int D>
+void CellEvaluator<D>::evaluate_children(const Node<D>& parent, std::span<const PointId> in,
+                                         std::array<std::vector<PointId>, Dim<D>::children>& out,
+                                         std::array<CellBounds, Dim<D>::children>& bounds) {
+  assert(!in.empty());
+  switch (parts_) {
+    case 1:
+      children<1>(parent, in, out, bounds);
+      break;
+    case 2:
+      children<2>(parent, in, out, bounds);
+      break;
+    case 3:
+      children<3>(parent, in, out, bounds);
+      break;
+    default:
+      children<0>(parent, in, out, bounds);
+      break;
+  }
+}
+
+template <int D>
+template <int N>
+void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> in,
+                                std::array<std::vector<PointId>, Dim<D>::children>& out,
+                                std::array<CellBounds, Dim<D>::children>& bounds) {
+  const int n = N > 0 ? N : parts_, m = 2 * n;
+  // The parent's 2N-part edges are the children's N-part edges: the same lattice positions.
+  std::vector<double>& edges = edges_;
+  edges.resize(std::size_t(D) * (m + 1));
+  terms_.resize(std::size_t(D) * m);
+  std::size_t cells = 1;
+  for (int i = 0; i < D; ++i) cells *= std::size_t(m);
+  best_.assign(cells, std::numeric_limits<double>::infinity());
+  halves_.resize(in.size() * 2 * D);
+  for (int i = 0; i < D; ++i) tree_.sub_edges(parent, i, m, &edges[std::size_t(i) * (m + 1)]);
+
+  double* best = best_.data();
+  double* terms = terms_.data();
+  for (std::size_t c = 0; c < in.size(); ++c) {
+    const Vec<D>& p = points_[in[c]];
+    double* half = &halves_[c * 2 * D];
+    for (int i = 0; i < D; ++i) {
+      const double* e = &edges[std::size_t(i) * (m + 1)];
+      half[2 * i] = axis_min_dist2(p[i], e[0], e[n]);
+      half[2 * i + 1] = axis_min_dist2(p[i], e[n], e[m]);
+      for (int j = 0; j < m; ++j) terms[i * m + j] = axis_max_dist2(p[i], e[j], e[j + 1]);
+    }
+    if constexpr (D == 2) {
+      for (int j1 = 0; j1 < m; ++j1) {
+        for (int j0 = 0; j0 < m; ++j0) {
+          double& b = best[j0 + m * j1];
+          b = std::min(b, terms[j0] + terms[m + j1]);
+        }
+      }
+    } else {
+      for (int j2 = 0; j2 < m; ++j2) {
+        for (int j1 = 0; j1 < m; ++j1) {
+          for (int j0 = 0; j0 < m; ++j0) {
+            double& b = best[j0 + m * (j1 + m * j2)];
+            b = std::min(b, terms[j0] + terms[m + j1] + terms[2 * m + j2]);
+          }
+        }
+      }
+    }
+  }
+  for (int k = 0; k < Dim<D>::children; ++k) {
+    // Child k's sub-boxes are the block of the 2N grid on its side of each axis.
+    double dmax2 = 0;
+    const int o0 = (k & 1) * n, o1 = (k >> 1 & 1) * n, o2 = D == 3 ? (k >> 2 & 1) * n : 0;
+    for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
+      for (int j1 = 0; j1 < n; ++j1)
+        for (int j0 = 0; j0 < n; ++j0)
+          dmax2 = std::max(dmax2, best[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
+    double dmin2 = std::numeric_limits<double>::infinity();
+    out[k].clear();
+    for (std::size_t c = 0; c < in.size(); ++c) {
+      const double* half = &halves_[c * 2 * D];
+      double mind2 = 0;
+      for (int i = 0; i < D; ++i) mind2 += half[2 * i + (k >> i & 1)];
+      dmin2 = std::min(dmin2, mind2);
+      if (mind2 <= dmax2) out[k].push_back(in[c]);
+    }
+    bounds[k] = {dmin2, dmax2};
+  }
+  // evaluate() sizes these for one cell; restore them.
+  edges_.resize(std::size_t(D) * (n + 1));
+  terms_.resize(std::size_t(D) * n);
+  best_.resize(cells >> D);
+}
+
 template class CellEvaluator<2>;
 template class CellEvaluator<3>;
 

@@ -3,6 +3,7 @@
 /// upper bound of the maximum, and the candidates, the points that can be closest in the cell.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -39,20 +40,35 @@ class CellEvaluator {
   /// @pre !in.empty()
   CellBounds evaluate(const Node<D>& cell, std::span<const PointId> in, std::vector<PointId>& out);
 
+  /// Evaluates the 2^D children of `parent` at once, as evaluate() would one by one, bit for bit:
+  /// their sub-boxes tile the parent split into 2N parts per axis, so each candidate is read once.
+  /// @param in   the parent's candidates, ascending
+  /// @param out  out[k] receives child k's candidates (cleared first)
+  /// @pre !in.empty()
+  void evaluate_children(const Node<D>& parent, std::span<const PointId> in,
+                         std::array<std::vector<PointId>, Dim<D>::children>& out,
+                         std::array<CellBounds, Dim<D>::children>& bounds);
+
   int subsamples() const { return parts_; }
 
  private:
   /// dmin2, dmax2 and mind2_ over `in`, for N parts per axis (0: parts_, not known statically).
   template <int N>
   CellBounds bound(std::span<const PointId> in);
+  /// evaluate_children for N parts per axis (0: parts_).
+  template <int N>
+  void children(const Node<D>& parent, std::span<const PointId> in,
+                std::array<std::vector<PointId>, Dim<D>::children>& out,
+                std::array<CellBounds, Dim<D>::children>& bounds);
 
   const PointSet<D>& points_;
   const Tree<D>& tree_;
   int parts_;
-  std::vector<double> mind2_;  ///< per input point
-  std::vector<double> best_;   ///< per sub-box: the smallest farthest-corner distance so far
-  std::vector<double> edges_;  ///< D rows of parts_ + 1 sub-box edges
-  std::vector<double> terms_;  ///< D rows of parts_ per-axis farthest-end distances
+  std::vector<double> mind2_;   ///< per input point
+  std::vector<double> best_;    ///< per sub-box: the smallest farthest-corner distance so far
+  std::vector<double> edges_;   ///< D rows of parts_ + 1 sub-box edges
+  std::vector<double> terms_;   ///< D rows of parts_ per-axis farthest-end distances
+  std::vector<double> halves_;  ///< per input point and axis: distance to the lower, upper half
 };
 
 extern template class CellEvaluator<2>;

@@ -42,6 +42,8 @@ namespace detail {
 template <int D, class Predicate>
 class RootDown {
  public:
+  using Lists = std::array<std::vector<PointId>, Dim<D>::children>;
+
   RootDown(Field<D>& field, const RefineOptions& options, Predicate& split)
       : field_(field),
         options_(options),
@@ -51,15 +53,15 @@ class RootDown {
         max_depth_(options.max_depth < 0 ? Tree<D>::max_depth : options.max_depth) {}
 
   void run(std::span<const PointId> all) {
-    const CellBounds b = evaluator_.evaluate(field_.tree().node(Tree<D>::root()), all, lists_[0]);
-    visit(Tree<D>::root(), b);
+    std::vector<PointId> root;
+    const CellBounds b = evaluator_.evaluate(field_.tree().node(Tree<D>::root()), all, root);
+    visit(Tree<D>::root(), b, root);
   }
 
  private:
-  /// lists_[level] holds the candidates of the node being visited at that level.
-  void visit(NodeId n, CellBounds bounds) {
+  /// lists_[level] holds the candidates of the children being visited at that level.
+  void visit(NodeId n, CellBounds bounds, const std::vector<PointId>& mine) {
     const Node<D> node = field_.tree().node(n);
-    const std::vector<PointId>& mine = lists_[node.level];
     const bool refine = node.level < max_depth_ &&
                         field_.tree().side(node.level) > options_.min_leaf &&
                         split_(CellView<D>{node, bounds, mine});
@@ -76,20 +78,18 @@ class RootDown {
                        " leaves (raise the limit or the minimum leaf size)");
     const NodeId first = field_.split(n);
     if (options_.progress && ++splits_ % 65536 == 0) options_.progress(field_.tree().leaf_count());
-    std::vector<PointId>& theirs = lists_[node.level + 1];
-    for (int k = 0; k < Dim<D>::children; ++k) {
-      const NodeId c{index(first) + std::uint32_t(k)};
-      theirs.clear();
-      const CellBounds cb = evaluator_.evaluate(field_.tree().node(c), mine, theirs);
-      visit(c, cb);
-    }
+    Lists& theirs = lists_[node.level + 1];
+    std::array<CellBounds, Dim<D>::children> child_bounds;
+    evaluator_.evaluate_children(node, mine, theirs, child_bounds);
+    for (int k = 0; k < Dim<D>::children; ++k)
+      visit(NodeId{index(first) + std::uint32_t(k)}, child_bounds[k], theirs[k]);
   }
 
   Field<D>& field_;
   const RefineOptions& options_;
   Predicate& split_;
   CellEvaluator<D> evaluator_;
-  std::vector<std::vector<PointId>> lists_;
+  std::vector<Lists> lists_;
   int max_depth_;
   std::size_t splits_ = 0;
 };

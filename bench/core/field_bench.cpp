@@ -1,7 +1,8 @@
 // Root-down builds, single thread: voronoi fields of 1k to 1M uniform random sites in the unit
 // square or cube (leaf a quarter of the mean spacing in 2D, half in 3D), and levels fields of 1k
-// to 1M points on a circle or sphere of radius 1 (leaf the spacing in 2D, twice it in 3D, levels
-// .05, .1, .2); and surface-out against root-down on the same voronoi tree.
+// to 1M points on a circle or sphere of radius 1 (leaf the spacing s in 2D, 2s in 3D; levels 5s,
+// 10s, 20s, so that the lists, which grow as sqrt(level / leaf), keep their length); and
+// surface-out against root-down on the same voronoi tree.
 // Counters: ns_per_leaf, leaves_per_s, node_bytes_per_leaf (every node, internal ones
 // included, divided by the leaves) and candidates_per_leaf (4 bytes each).
 #include <benchmark/benchmark.h>
@@ -57,8 +58,9 @@ Field<D> build(const PointSet<D>& pts, Kind kind, int n, int subsamples) {
     o.min_leaf = std::pow(double(n), -1.0 / D) / (D == 2 ? 4 : 2);
     return refine_root_down(pts, {Vec<D>::Constant(-0.05), 1.1}, o, SeveralLocations<D>(pts));
   }
-  o.min_leaf = surface_spacing<D>(n) * (D == 2 ? 1 : 2);
-  const std::vector<double> levels{0, 0.05, 0.1, 0.2};
+  const double s = surface_spacing<D>(n);
+  o.min_leaf = s * (D == 2 ? 1 : 2);
+  const std::vector<double> levels{0, 5 * s, 10 * s, 20 * s};
   return refine_root_down(pts, {Vec<D>::Constant(-1.5), 3.0}, o, CrossesLevel(levels));
 }
 
@@ -80,11 +82,16 @@ void BM_RootDown(benchmark::State& state) {
   const int n = int(state.range(0));
   const PointSet<D> pts = input<D>(K, n);
   for (auto _ : state) {
-    Field<D> f = build(pts, K, n, int(state.range(1)));
-    benchmark::DoNotOptimize(f.candidate_count());
-    state.PauseTiming();
-    report(state, f);
-    state.ResumeTiming();
+    try {
+      Field<D> f = build(pts, K, n, int(state.range(1)));
+      benchmark::DoNotOptimize(f.candidate_count());
+      state.PauseTiming();
+      report(state, f);
+      state.ResumeTiming();
+    } catch (const LimitError& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
   }
 }
 
