@@ -15,6 +15,9 @@ CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, 
   best_.resize(boxes);
   edges_.resize(std::size_t(D) * (parts_ + 1));
   terms_.resize(std::size_t(D) * parts_);
+  grid_best_.resize(boxes << D);
+  grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
+  grid_terms_.resize(std::size_t(D) * 2 * parts_);
 }
 
 template <int D>
@@ -115,17 +118,14 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
                                 std::array<CellBounds, Dim<D>::children>& bounds) {
   const int n = N > 0 ? N : parts_, m = 2 * n;
   // The parent's 2N-part edges are the children's N-part edges: the same lattice positions.
-  std::vector<double>& edges = edges_;
-  edges.resize(std::size_t(D) * (m + 1));
-  terms_.resize(std::size_t(D) * m);
-  std::size_t cells = 1;
-  for (int i = 0; i < D; ++i) cells *= std::size_t(m);
-  best_.assign(cells, std::numeric_limits<double>::infinity());
+  const double* edges = grid_edges_.data();
+  for (int i = 0; i < D; ++i)
+    tree_.sub_edges(parent, i, m, &grid_edges_[std::size_t(i) * (m + 1)]);
+  std::fill(grid_best_.begin(), grid_best_.end(), std::numeric_limits<double>::infinity());
   halves_.resize(in.size() * 2 * D);
-  for (int i = 0; i < D; ++i) tree_.sub_edges(parent, i, m, &edges[std::size_t(i) * (m + 1)]);
 
-  double* best = best_.data();
-  double* terms = terms_.data();
+  double* best = grid_best_.data();
+  double* terms = grid_terms_.data();
   for (std::size_t c = 0; c < in.size(); ++c) {
     const Vec<D>& p = points_[in[c]];
     double* half = &halves_[c * 2 * D];
@@ -172,10 +172,6 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
     }
     bounds[k] = {dmin2, dmax2};
   }
-  // evaluate() sizes these for one cell; restore them.
-  edges_.resize(std::size_t(D) * (n + 1));
-  terms_.resize(std::size_t(D) * n);
-  best_.resize(cells >> D);
 }
 
 template class CellEvaluator<2>;

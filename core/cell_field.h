@@ -68,6 +68,9 @@ class CellEvaluator {
   std::vector<double> best_;    ///< per sub-box: the smallest farthest-corner distance so far
   std::vector<double> edges_;   ///< D rows of parts_ + 1 sub-box edges
   std::vector<double> terms_;   ///< D rows of parts_ per-axis farthest-end distances
+  std::vector<double> grid_best_;   ///< best_, edges_ and terms_ of the parent's 2N-part grid
+  std::vector<double> grid_edges_;
+  std::vector<double> grid_terms_;
   std::vector<double> halves_;  ///< per input point and axis: distance to the lower, upper half
 };
 
