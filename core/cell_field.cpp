@@ -17,7 +17,6 @@ CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, 
   terms_.resize(std::size_t(D) * parts_);
   grid_best_.resize(boxes << D);
   grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
-  grid_terms_.resize(std::size_t(D) * 2 * parts_);
 }
 
 template <int D>
@@ -43,8 +42,14 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
       b = bound<0>(in);
       break;
   }
-  for (std::size_t c = 0; c < in.size(); ++c)
-    if (mind2_[c] <= b.dmax2) out.push_back(in[c]);
+  const std::size_t start = out.size();
+  out.resize(start + in.size());
+  std::size_t count = start;
+  for (std::size_t c = 0; c < in.size(); ++c) {
+    out[count] = in[c];
+    count += mind2_[c] <= b.dmax2;
+  }
+  out.resize(count);
   return b;
 }
 
@@ -117,60 +122,60 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
                                 std::array<std::vector<PointId>, Dim<D>::children>& out,
                                 std::array<CellBounds, Dim<D>::children>& bounds) {
   const int n = N > 0 ? N : parts_, m = 2 * n;
+  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
   // The parent's 2N-part edges are the children's N-part edges: the same lattice positions.
-  const double* edges = grid_edges_.data();
-  for (int i = 0; i < D; ++i)
-    tree_.sub_edges(parent, i, m, &grid_edges_[std::size_t(i) * (m + 1)]);
-  std::fill(grid_best_.begin(), grid_best_.end(), std::numeric_limits<double>::infinity());
-  halves_.resize(in.size() * 2 * D);
-
-  double* best = grid_best_.data();
-  double* terms = grid_terms_.data();
-  for (std::size_t c = 0; c < in.size(); ++c) {
-    const Vec<D>& p = points_[in[c]];
-    double* half = &halves_[c * 2 * D];
-    for (int i = 0; i < D; ++i) {
-      const double* e = &edges[std::size_t(i) * (m + 1)];
-      half[2 * i] = axis_min_dist2(p[i], e[0], e[n]);
-      half[2 * i + 1] = axis_min_dist2(p[i], e[n], e[m]);
-      for (int j = 0; j < m; ++j) terms[i * m + j] = axis_max_dist2(p[i], e[j], e[j + 1]);
-    }
-    if constexpr (D == 2) {
-      for (int j1 = 0; j1 < m; ++j1) {
-        for (int j0 = 0; j0 < m; ++j0) {
-          double& b = best[j0 + m * j1];
-          b = std::min(b, terms[j0] + terms[m + j1]);
-        }
-      }
-    } else {
-      for (int j2 = 0; j2 < m; ++j2) {
-        for (int j1 = 0; j1 < m; ++j1) {
-          for (int j0 = 0; j0 < m; ++j0) {
-            double& b = best[j0 + m * (j1 + m * j2)];
-            b = std::min(b, terms[j0] + terms[m + j1] + terms[2 * m + j2]);
-          }
-        }
-      }
-    }
+  for (int i = 0; i < D; ++i) tree_.sub_edges(parent, i, m, &grid_edges_[std::size_t(i) * (m + 1)]);
+  if (columns_.rows() < k) {
+    columns_.resize(k, D + D * m + 2 * D);
+    mind_.resize(k);
   }
-  for (int k = 0; k < Dim<D>::children; ++k) {
-    // Child k's sub-boxes are the block of the 2N grid on its side of each axis.
+  // One column per quantity, one row per candidate: every step below is a loop over the
+  // candidates that vectorises. Each value is computed as the scalar evaluate() computes it.
+  auto coord = [&](int i) { return columns_.col(i).head(k); };
+  auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
+  auto half = [&](int i, int side) { return columns_.col(D + D * m + 2 * i + side).head(k); };
+  for (Eigen::Index c = 0; c < k; ++c)
+    for (int i = 0; i < D; ++i) columns_(c, i) = points_[in[c]][i];
+  for (int i = 0; i < D; ++i) {
+    const double* e = &grid_edges_[std::size_t(i) * (m + 1)];
+    const auto p = coord(i);
+    half(i, 0) = (e[0] - p).max(0.0).max(p - e[n]).square();
+    half(i, 1) = (e[n] - p).max(0.0).max(p - e[m]).square();
+    for (int j = 0; j < m; ++j) term(i, j) = (p - e[j]).max(e[j + 1] - p).square();
+  }
+  double* best = grid_best_.data();
+  if constexpr (D == 2) {
+    for (int j1 = 0; j1 < m; ++j1)
+      for (int j0 = 0; j0 < m; ++j0) best[j0 + m * j1] = (term(0, j0) + term(1, j1)).minCoeff();
+  } else {
+    for (int j2 = 0; j2 < m; ++j2)
+      for (int j1 = 0; j1 < m; ++j1)
+        for (int j0 = 0; j0 < m; ++j0)
+          best[j0 + m * (j1 + m * j2)] = (term(0, j0) + term(1, j1) + term(2, j2)).minCoeff();
+  }
+  for (int c = 0; c < Dim<D>::children; ++c) {
+    // Child c's sub-boxes are the block of the 2N grid on its side of each axis.
     double dmax2 = 0;
-    const int o0 = (k & 1) * n, o1 = (k >> 1 & 1) * n, o2 = D == 3 ? (k >> 2 & 1) * n : 0;
+    const int o0 = (c & 1) * n, o1 = (c >> 1 & 1) * n, o2 = D == 3 ? (c >> 2 & 1) * n : 0;
     for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
       for (int j1 = 0; j1 < n; ++j1)
         for (int j0 = 0; j0 < n; ++j0)
           dmax2 = std::max(dmax2, best[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
-    double dmin2 = std::numeric_limits<double>::infinity();
-    out[k].clear();
-    for (std::size_t c = 0; c < in.size(); ++c) {
-      const double* half = &halves_[c * 2 * D];
-      double mind2 = 0;
-      for (int i = 0; i < D; ++i) mind2 += half[2 * i + (k >> i & 1)];
-      dmin2 = std::min(dmin2, mind2);
-      if (mind2 <= dmax2) out[k].push_back(in[c]);
+    auto mind = mind_.head(k);
+    if constexpr (D == 2)
+      mind = half(0, c & 1) + half(1, c >> 1 & 1);
+    else
+      mind = half(0, c & 1) + half(1, c >> 1 & 1) + half(2, c >> 2 & 1);
+    // Branch-free filter: whether a candidate stays is close to a coin toss near a boundary.
+    std::vector<PointId>& kept = out[c];
+    kept.resize(in.size());
+    std::size_t count = 0;
+    for (Eigen::Index r = 0; r < k; ++r) {
+      kept[count] = in[r];
+      count += mind[r] <= dmax2;
     }
-    bounds[k] = {dmin2, dmax2};
+    kept.resize(count);
+    bounds[c] = {mind.minCoeff(), dmax2};
   }
 }
 

@@ -3,6 +3,7 @@
 /// upper bound of the maximum, and the candidates, the points that can be closest in the cell.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <span>
 #include <vector>
@@ -64,14 +65,14 @@ class CellEvaluator {
   const PointSet<D>& points_;
   const Tree<D>& tree_;
   int parts_;
-  std::vector<double> mind2_;   ///< per input point
-  std::vector<double> best_;    ///< per sub-box: the smallest farthest-corner distance so far
-  std::vector<double> edges_;   ///< D rows of parts_ + 1 sub-box edges
-  std::vector<double> terms_;   ///< D rows of parts_ per-axis farthest-end distances
-  std::vector<double> grid_best_;   ///< best_, edges_ and terms_ of the parent's 2N-part grid
+  std::vector<double> mind2_;      ///< per input point
+  std::vector<double> best_;       ///< per sub-box: the smallest farthest-corner distance so far
+  std::vector<double> edges_;      ///< D rows of parts_ + 1 sub-box edges
+  std::vector<double> terms_;      ///< D rows of parts_ per-axis farthest-end distances
+  std::vector<double> grid_best_;  ///< best_ and edges_ of the parent's 2N-part grid
   std::vector<double> grid_edges_;
-  std::vector<double> grid_terms_;
-  std::vector<double> halves_;  ///< per input point and axis: distance to the lower, upper half
+  Eigen::ArrayXXd columns_;  ///< per candidate: coordinates, per-axis terms, half distances
+  Eigen::ArrayXd mind_;      ///< per candidate: mind2 to the child being filtered
 };
 
 extern template class CellEvaluator<2>;
