@@ -1,9 +1,9 @@
 #include "algorithms/cases.h"
 
 #include <functional>
-#include <random>
 
 #include "core/errors.h"
+#include "core/random_points.h"
 #include "dim2/generators.h"
 
 namespace cdf {
@@ -28,15 +28,10 @@ FieldCase circle_levels() {
 }
 
 FieldCase eight_points_voronoi() {
-  std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec<2>> pts;
-  pts.reserve(8);
-  for (int k = 0; k < 8; ++k) pts.emplace_back(u(rng), u(rng));
   FieldCase c{"field-voronoi",
               "thesis Fig. 3.6: eight points in the unit square, every cell with several "
               "candidates refined to leaf .01",
-              PointSet<2>(std::move(pts)),
+              uniform_points<2>(8, 8),
               {}};
   c.job.refinement = Refinement::voronoi;
   c.job.root = Cube<2>{Vec<2>(0, 0), 1};

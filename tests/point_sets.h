@@ -2,11 +2,14 @@
 /// Point sets for property tests, made in code with fixed seeds, in any dimension.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/point_set.h"
+#include "core/random_points.h"
 
 namespace cdf::test {
 
@@ -14,14 +17,12 @@ namespace cdf::test {
 template <int D>
 using DimTag = std::integral_constant<int, D>;
 
+/// Typed tests run each case in 2D and 3D.
+using BothDims = ::testing::Types<DimTag<2>, DimTag<3>>;
+
 template <int D>
 PointSet<D> uniform(int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec<D>> pts(n);
-  for (auto& p : pts)
-    for (int i = 0; i < D; ++i) p[i] = u(rng);
-  return PointSet<D>(std::move(pts));
+  return uniform_points<D>(n, seed);
 }
 
 /// Tight Gaussian clusters around a few random centres.

@@ -9,8 +9,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 
+#include "core/random_points.h"
 #include "core/refine.h"
 #include "core/surface_out.h"
 #include "dim2/generators.h"
@@ -18,16 +18,6 @@
 
 namespace cdf {
 namespace {
-
-template <int D>
-PointSet<D> uniform(int n) {
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Vec<D>> pts(n);
-  for (auto& p : pts)
-    for (int i = 0; i < D; ++i) p[i] = u(rng);
-  return PointSet<D>(std::move(pts));
-}
 
 template <int D>
 PointSet<D> surface(int n) {
@@ -47,7 +37,7 @@ enum class Kind { voronoi, levels };
 
 template <int D>
 PointSet<D> input(Kind kind, int n) {
-  return kind == Kind::voronoi ? uniform<D>(n) : surface<D>(n);
+  return kind == Kind::voronoi ? uniform_points<D>(n, 42) : surface<D>(n);
 }
 
 template <int D>

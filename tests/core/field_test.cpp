@@ -16,8 +16,7 @@ namespace {
 
 template <class T>
 class FieldTest : public ::testing::Test {};
-using Dims = ::testing::Types<DimTag<2>, DimTag<3>>;
-TYPED_TEST_SUITE(FieldTest, Dims);
+TYPED_TEST_SUITE(FieldTest, BothDims);
 
 template <int D>
 std::vector<std::pair<std::string, PointSet<D>>> inputs() {

@@ -12,8 +12,7 @@ namespace {
 
 template <class T>
 class NeighboursTest : public ::testing::Test {};
-using Dims = ::testing::Types<DimTag<2>, DimTag<3>>;
-TYPED_TEST_SUITE(NeighboursTest, Dims);
+TYPED_TEST_SUITE(NeighboursTest, BothDims);
 
 /// Brute-force contact in real coordinates: the dyadic root makes every box exact.
 template <int D>

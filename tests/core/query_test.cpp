@@ -13,8 +13,7 @@ namespace {
 
 template <class T>
 class QueryTest : public ::testing::Test {};
-using Dims = ::testing::Types<DimTag<2>, DimTag<3>>;
-TYPED_TEST_SUITE(QueryTest, Dims);
+TYPED_TEST_SUITE(QueryTest, BothDims);
 
 template <int D>
 void expect_brute_force_answers(const PointSet<D>& pts, const Field<D>& f, unsigned seed) {

@@ -12,8 +12,7 @@ namespace {
 
 template <class T>
 class TreeTest : public ::testing::Test {};
-using Dims = ::testing::Types<DimTag<2>, DimTag<3>>;
-TYPED_TEST_SUITE(TreeTest, Dims);
+TYPED_TEST_SUITE(TreeTest, BothDims);
 
 /// A tree split at random, deeper in one corner, so leaves of many levels meet.
 template <int D>
