@@ -47,7 +47,7 @@ int field(const po::variables_map& vm) {
   job.method = method == "root-down" ? Method::root_down : Method::surface_out;
   if (vm.count("root")) job.root = parse_root<D>(get(vm, "root"));
   job.options.min_leaf = get_real(vm, "min-leaf", 0);
-  job.options.subsamples = int(get_whole(vm, "subsamples", 2, 1, 64));
+  job.options.subsamples = int(get_whole(vm, "subsamples", 1, 1, 64));
   job.options.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
   Progress progress("refining");
   job.options.progress = [&](std::size_t n) { progress(n); };
@@ -71,7 +71,7 @@ int run_field(const std::vector<std::string>& args) {
       "feature: levels (default with --levels), voronoi (default), objects, short")(
       "levels", po::value<std::string>(), "D1,D2,... or geom:FIRST,GROWTH,COUNT")(
       "short", po::value<std::string>(), "with --refine short: most candidates a leaf keeps (8)")(
-      "subsamples", po::value<std::string>(), "sub-boxes per axis for the dmax2 bound (2)")(
+      "subsamples", po::value<std::string>(), "sub-boxes per axis for the dmax2 bound (1, the loose bound)")(
       "method", po::value<std::string>(), "root-down (default) or surface-out")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "out-leaves", po::value<std::string>()->required(), "leaves CSV")(
