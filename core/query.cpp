@@ -1,5 +1,7 @@
 #include "core/query.h"
 
+#include <algorithm>
+#include <cassert>
 #include <limits>
 
 #include "core/errors.h"
@@ -23,7 +25,18 @@ Closest closest(const Field<D>& field, const std::type_identity_t<Vec<D>>& x) {
   return out;
 }
 
+template <int D>
+double nearest_dist2(const Field<D>& field, const std::type_identity_t<Vec<D>>& x) {
+  assert(x.allFinite() && field.tree().root_box().contains(x));
+  double best = std::numeric_limits<double>::infinity();
+  for (PointId p : field.candidates(field.tree().locate(x)))
+    best = std::min(best, dist2(field.points()[p], x));
+  return best;
+}
+
 template Closest closest(const Field<2>&, const Vec<2>&);
+template double nearest_dist2(const Field<2>&, const Vec<2>&);
+template double nearest_dist2(const Field<3>&, const Vec<3>&);
 template Closest closest(const Field<3>&, const Vec<3>&);
 
 }  // namespace cdf

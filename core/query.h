@@ -19,7 +19,14 @@ struct Closest {
 template <int D>
 Closest closest(const Field<D>& field, const std::type_identity_t<Vec<D>>& x);
 
+/// The exact nearest squared distance alone, without collecting ties (no allocation).
+/// @pre x is finite and inside the root
+template <int D>
+double nearest_dist2(const Field<D>& field, const std::type_identity_t<Vec<D>>& x);
+
 extern template Closest closest(const Field<2>&, const Vec<2>&);
 extern template Closest closest(const Field<3>&, const Vec<3>&);
+extern template double nearest_dist2(const Field<2>&, const Vec<2>&);
+extern template double nearest_dist2(const Field<3>&, const Vec<3>&);
 
 }  // namespace cdf

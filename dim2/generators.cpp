@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/errors.h"
+
 namespace cdf {
 
 PointSet<2> circle_points(const Vec<2>& centre, double radius, int n) {
@@ -19,6 +21,42 @@ PointSet<2> sine_points(double x0, double x1, double amplitude, int n) {
   for (int k = 0; k < n; ++k) {
     const double x = n > 1 ? x0 + (x1 - x0) * k / (n - 1) : x0;
     pts.emplace_back(x, amplitude * std::sin(x));
+  }
+  return PointSet<2>(std::move(pts));
+}
+
+PointSet<2> naca4_points(const std::string& digits, int n) {
+  if (digits.size() != 4 || digits.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError("naca: '" + digits + "' is not four digits");
+  const double m = (digits[0] - '0') / 100.0, p = (digits[1] - '0') / 10.0;
+  const double t = std::stoi(digits.substr(2)) / 100.0;
+  if (t <= 0) throw InputError("naca: zero thickness");
+  // Thickness with the closed-trailing-edge coefficient -0.1036; camber line and its slope.
+  const auto surface = [&](double x, double side) {
+    const double yt = 5 * t *
+                      (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
+                       0.1036 * x * x * x * x);
+    double yc = 0, slope = 0;
+    if (m > 0 && x < p) {
+      yc = m / (p * p) * (2 * p * x - x * x);
+      slope = 2 * m / (p * p) * (p - x);
+    } else if (m > 0) {
+      yc = m / ((1 - p) * (1 - p)) * (1 - 2 * p + 2 * p * x - x * x);
+      slope = 2 * m / ((1 - p) * (1 - p)) * (p - x);
+    }
+    const double th = std::atan(slope);
+    return Vec<2>(x - side * yt * std::sin(th), yc + side * yt * std::cos(th));
+  };
+  const int upper = n / 2, lower = n - upper;  // upper: TE..just before LE; lower: LE..before TE
+  std::vector<Vec<2>> pts;
+  pts.reserve(n);
+  for (int k = 0; k < upper; ++k) {
+    const double x = 0.5 * (1 + std::cos(std::numbers::pi * k / upper));
+    pts.push_back(surface(x, 1));
+  }
+  for (int k = 0; k < lower; ++k) {
+    const double x = 0.5 * (1 - std::cos(std::numbers::pi * k / lower));
+    pts.push_back(surface(x, -1));
   }
   return PointSet<2>(std::move(pts));
 }

@@ -2,6 +2,8 @@
 /// Point sets of simple planar curves, for cases, tests and benchmarks.
 #pragma once
 
+#include <string>
+
 #include "core/point_set.h"
 
 namespace cdf {
@@ -11,5 +13,12 @@ PointSet<2> circle_points(const Vec<2>& centre, double radius, int n);
 
 /// n points evenly spaced in x on y = amplitude * sin(x) for x in [x0, x1].
 PointSet<2> sine_points(double x0, double x1, double amplitude, int n);
+
+/// A NACA 4-digit airfoil MPXX of unit chord from (0, 0) to (1, 0) with a closed trailing edge,
+/// sampled with cosine spacing: n points counter-clockwise from the trailing edge along the
+/// upper surface to the leading edge and back along the lower one (trailing edge once).
+/// @pre n >= 4; digits such as "0012"
+/// @throw InputError for digits that are not four decimal digits, or a zero thickness
+PointSet<2> naca4_points(const std::string& digits, int n);
 
 }  // namespace cdf

@@ -33,6 +33,7 @@ void expect_brute_force_answers(const PointSet<D>& pts, const Field<D>& f, unsig
       if (dist2(pts[PointId(k)], x) == best) ties.push_back(PointId(k));
     const Closest c = closest(f, x);
     ASSERT_EQ(c.dist2, best);
+    ASSERT_EQ(nearest_dist2(f, x), best);
     ASSERT_EQ(c.points, ties);
   }
 }
