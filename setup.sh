@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make libeigen3-dev libboost-program-options-dev libgtest-dev
-          libbenchmark-dev python3 python3-vtk9)
+          libbenchmark-dev libopenvdb-dev python3 python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -71,7 +71,8 @@ int run_field(const std::vector<std::string>& args) {
       "feature: levels (default with --levels), voronoi (default), objects, short")(
       "levels", po::value<std::string>(), "D1,D2,... or geom:FIRST,GROWTH,COUNT")(
       "short", po::value<std::string>(), "with --refine short: most candidates a leaf keeps (8)")(
-      "subsamples", po::value<std::string>(), "sub-boxes per axis for the dmax2 bound (1, the loose bound)")(
+      "subsamples", po::value<std::string>(),
+      "sub-boxes per axis for the dmax2 bound (1, the loose bound)")(
       "method", po::value<std::string>(), "root-down (default) or surface-out")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "out-leaves", po::value<std::string>()->required(), "leaves CSV")(

@@ -3,7 +3,14 @@ add_executable(cdf_bench core/field_bench.cpp)
 target_link_libraries(cdf_bench PRIVATE cdf::core cdf::dim2 cdf::dim3 benchmark::benchmark cdf_warnings)
 target_include_directories(cdf_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
+# Debian's libopenvdb-dev ships its find module in the multiarch cmake/OpenVDB folder.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+add_library(cdf_openvdb_baseline STATIC baselines/openvdb_band.cpp)
+target_link_libraries(cdf_openvdb_baseline PRIVATE cdf::core OpenVDB::openvdb)
+target_include_directories(cdf_openvdb_baseline PRIVATE ${PROJECT_SOURCE_DIR})
+
 add_executable(cdf_distance_bench core/distance_bench.cpp)
-target_link_libraries(cdf_distance_bench PRIVATE cdf::core cdf::dim2 cdf::dim3 benchmark::benchmark
-                      cdf_warnings)
+target_link_libraries(cdf_distance_bench PRIVATE cdf::core cdf::dim2 cdf::dim3 cdf_openvdb_baseline
+                      benchmark::benchmark cdf_warnings)
 target_include_directories(cdf_distance_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,10 @@
 // The unsigned distance to a point set in a band of half-width w, at the same finest resolution
 // h, answered by (a) a dense grid stamped exactly over the band, (b) a dense exact EDT of the
-// points' occupancy grid, (d) the CDF refined to the band at leaf h, and (e) the CDF refined in
-// the band until no leaf has more than 8 candidates, with no h at all. OpenVDB, (c), is not part of
-// this suite yet. Each row: build time, bytes, cells, and the error at 10,000 random positions
-// in the band against an independent bucket-grid search (max and RMS, in units of h; grids
-// interpolate between cell centres), and the time per query.
+// points' occupancy grid, (c) OpenVDB's sparse narrow band on 1 and 2 threads (2D as a one-voxel
+// slab), (d) the CDF refined to the band at leaf h, and (e) the CDF refined in the band until no
+// leaf has more than 8 candidates, with no h at all. Each row: build time, bytes, cells, and the
+// error at 10,000 random positions in the band against an independent bucket-grid search (max and
+// RMS, in units of h; grids interpolate between cell centres), and the time per query.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -17,6 +17,7 @@
 
 #include "bench/baselines/bucket_grid.h"
 #include "bench/baselines/dense_grid.h"
+#include "bench/baselines/openvdb_band.h"
 #include "core/query.h"
 #include "core/refine.h"
 #include "dim2/generators.h"
@@ -66,7 +67,7 @@ Accuracy measure(const std::vector<Vec<D>>& xs, const std::vector<double>& exact
   return a;
 }
 
-enum class Method { stamped, edt, cdf_band, cdf_short };
+enum class Method { stamped, edt, vdb1, vdb2, cdf_band, cdf_short };
 
 template <int D>
 struct Case {
@@ -102,6 +103,24 @@ void run(benchmark::State& state, const Case<D>& c, Method method) {
       cells = double(g.dist.size());
       bytes = double(g.bytes());
       acc = measure<D>(xs, exact, h, [&](const Vec<D>& x) { return g.at(x); });
+      state.ResumeTiming();
+    } else if (method == Method::vdb1 || method == Method::vdb2) {
+      std::vector<Vec<3>> pts3;
+      pts3.reserve(pts.size());
+      for (const Vec<D>& p : pts.coords()) {
+        Vec<3> q = Vec<3>::Zero();
+        q.template head<D>() = p;
+        pts3.push_back(q);
+      }
+      const OpenVdbBand g(pts3, h, margin / h, method == Method::vdb1 ? 1 : 2, D == 2);
+      state.PauseTiming();
+      cells = double(g.active_voxels());
+      bytes = double(g.bytes());
+      acc = measure<D>(xs, exact, h, [&](const Vec<D>& x) {
+        Vec<3> q = Vec<3>::Zero();
+        q.template head<D>() = x;
+        return g.sample(q);
+      });
       state.ResumeTiming();
     } else {
       RefineOptions o;
@@ -148,6 +167,10 @@ const char* name(Method m) {
       return "a_dense_stamped";
     case Method::edt:
       return "b_dense_edt";
+    case Method::vdb1:
+      return "c_openvdb_1thread";
+    case Method::vdb2:
+      return "c_openvdb_2threads";
     case Method::cdf_band:
       return "d_cdf_band";
     case Method::cdf_short:
@@ -158,7 +181,8 @@ const char* name(Method m) {
 
 template <int D>
 void register_case(const Case<D>& c) {
-  for (Method m : {Method::stamped, Method::edt, Method::cdf_band, Method::cdf_short}) {
+  for (Method m : {Method::stamped, Method::edt, Method::vdb1, Method::vdb2, Method::cdf_band,
+                   Method::cdf_short}) {
     const std::string label = "Distance/" + c.name + "/h=1:" + std::to_string(c.cells) +
                               "/w=" + std::to_string(c.band_cells) + "h/" + name(m);
     benchmark::RegisterBenchmark(label.c_str(), [c, m](benchmark::State& s) { run<D>(s, c, m); })
