@@ -17,6 +17,7 @@ constexpr const char* usage =
     "                     [--refine levels|voronoi|objects|short] [--levels SPEC]\n"
     "                     [--subsamples N] [--method root-down|surface-out]\n"
     "                     --out-leaves FILE [--out-vtu FILE] [--out-svg FILE]\n"
+    "                     [--max-leaves N] [--max-depth L] [--short K]\n"
     "Builds the correspondence distance field of the points and writes its leaves.";
 
 template <int D>
@@ -49,6 +50,7 @@ int field(const po::variables_map& vm) {
   job.options.min_leaf = get_real(vm, "min-leaf", 0);
   job.options.subsamples = int(get_whole(vm, "subsamples", 1, 1, 64));
   job.options.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+  job.options.max_depth = int(get_whole(vm, "max-depth", -1, -1, Tree<D>::max_depth));
   Progress progress("refining");
   job.options.progress = [&](std::size_t n) { progress(n); };
   const Field<D> f = build_field(points, job);
@@ -75,6 +77,7 @@ int run_field(const std::vector<std::string>& args) {
       "sub-boxes per axis for the dmax2 bound (1, the loose bound)")(
       "method", po::value<std::string>(), "root-down (default) or surface-out")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
+      "max-depth", po::value<std::string>(), "deepest level a split may make (31 in 2D, 21 in 3D)")(
       "out-leaves", po::value<std::string>()->required(), "leaves CSV")(
       "out-vtu", po::value<std::string>(), "leaves as VTK cells")(
       "out-svg", po::value<std::string>(), "2D picture of the quadtree");

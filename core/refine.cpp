@@ -14,13 +14,13 @@ void validate(const RefineOptions& options, double root_side, int tree_max_depth
     throw InputError("--subsamples: must be a whole number from 1 to " +
                      std::to_string(CellEvaluator<2>::max_subsamples) + ", not " +
                      std::to_string(options.subsamples));
-  const int depth = options.max_depth < 0 ? tree_max_depth : options.max_depth;
   if (options.max_depth > tree_max_depth)
     throw InputError("maximum depth " + std::to_string(options.max_depth) + " exceeds the tree's " +
                      std::to_string(tree_max_depth));
-  if (std::ldexp(root_side, -depth) > options.min_leaf)
+  // An explicit smaller max_depth accepts larger leaves; the tree's own depth cannot be passed.
+  if (std::ldexp(root_side, -tree_max_depth) > options.min_leaf)
     throw InputError("--min-leaf: " + std::to_string(options.min_leaf) + " needs more than " +
-                     std::to_string(depth) + " levels below a root of side " +
+                     std::to_string(tree_max_depth) + " levels below a root of side " +
                      std::to_string(root_side));
 }
 

@@ -33,8 +33,8 @@ struct RefineOptions {
 };
 
 /// Checks the options against the root and the tree's limits.
-/// @throw InputError for a non-positive or non-finite min_leaf, subsamples out of [1, 64], or a
-///        min_leaf that needs more levels than the tree has
+/// @throw InputError for a non-positive or non-finite min_leaf, subsamples out of [1, 64], a
+///        max_depth beyond the tree's, or a min_leaf that needs more levels than the tree has
 void validate(const RefineOptions& options, double root_side, int tree_max_depth);
 
 namespace detail {

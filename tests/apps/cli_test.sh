@@ -49,6 +49,8 @@ fi
 "$cdfmesh" field --dim 3 --points "$work/objects.txt" --refine objects --min-leaf 0.2 \
   --out-leaves "$work/d.csv" && pass || fail "objects refinement"
 [ "$("$cdfmesh" query --points "$work/p2.txt" --at 0.5,0 | tail -1)" = "0.25,0 1" ] && pass || fail "query ties"
+"$cdfmesh" field --points "$work/p2.txt" --min-leaf 1e-6 --max-depth 3 --out-leaves "$work/e.csv" &&
+  [ "$(tail -n +2 "$work/e.csv" | cut -d, -f1 | sort -n | tail -1)" = 3 ] && pass || fail "--max-depth"
 [ "$("$cdfmesh" query --dim 3 --points "$work/p3.txt" --at 0,0,0.1 | tail -1)" = "0.010000000000000002,0" ] && pass || fail "query 3D"
 "$cdfmesh" --version | grep -q '^cdfmesh [0-9]' && pass || fail "--version"
 "$cdfmesh" --help > /dev/null && "$cdfmesh" field --help > /dev/null && pass || fail "--help"
@@ -79,6 +81,7 @@ bad "zero subsamples" "--subsamples: must be a whole number from 1 to 64" $(fiel
 bad "negative level" "level 1 is negative" $(field --points "$work/p2.txt" --min-leaf 0.1 --levels -1,2)
 bad "unsorted levels" "levels must be increasing" $(field --points "$work/p2.txt" --min-leaf 0.1 --levels 2,1)
 bad "leaf limit" "more than 10 leaves" $(field --points "$work/p2.txt" --min-leaf 0.001 --max-leaves 10)
+bad "max depth out of range" "--max-depth: must be a whole number from -1 to 31" $(field --points "$work/p2.txt" --min-leaf 0.1 --max-depth 40)
 bad "levels refinement without levels" "needs --levels" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine levels)
 bad "objects without ids" "needs an object id column" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine objects)
 bad "unknown refinement" "--refine: must be" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine nope)
