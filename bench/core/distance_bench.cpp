@@ -207,12 +207,10 @@ PointSet<2> naca() {
   for (const auto& p : s.coords()) pts.emplace_back(0.1 + 0.8 * p[0], 0.5 + 0.8 * p[1]);
   return PointSet<2>(std::move(pts));
 }
-PointSet<3> sphere(int n) {
-  return sphere_points(Vec<3>::Constant(0.5), 0.4, n);
-}
-PointSet<3> torus(int n) {
-  return torus_points(Vec<3>::Constant(0.5), 0.3, 0.1, n);
-}
+// Diameter .5 in the unit cube, so that D/h = 128, 256, 512 at 1/h = 256, 512, 1024 and the
+// CDF's leaves, halvings of the root, meet h exactly.
+PointSet<3> sphere(int n) { return sphere_points(Vec<3>::Constant(0.5), 0.25, n); }
+PointSet<3> torus(int n) { return torus_points(Vec<3>::Constant(0.5), 0.175, 0.075, n); }
 
 void register_all() {
   for (int cells : {256, 1024, 4096, 16384, 65536}) {
@@ -221,10 +219,16 @@ void register_all() {
     register_case<2>({"naca0012", naca, cells, 3});
   }
   for (int n : {10000, 100000})
-    for (int cells : {128, 256, 512}) {
+    for (int cells : {256, 512, 1024}) {
       register_case<3>({"sphere" + std::to_string(n), [n] { return sphere(n); }, cells, 3});
       register_case<3>({"torus" + std::to_string(n), [n] { return torus(n); }, cells, 3});
     }
+  // The wide band, and a million points.
+  for (int cells : {256, 512}) {
+    register_case<3>({"sphere10000", [] { return sphere(10000); }, cells, 20});
+    register_case<3>({"torus10000", [] { return torus(10000); }, cells, 20});
+  }
+  register_case<3>({"sphere1000000", [] { return sphere(1000000); }, 512, 3});
 }
 
 }  // namespace
