@@ -209,8 +209,12 @@ PointSet<2> naca() {
 }
 // Diameter .5 in the unit cube, so that D/h = 128, 256, 512 at 1/h = 256, 512, 1024 and the
 // CDF's leaves, halvings of the root, meet h exactly.
-PointSet<3> sphere(int n) { return sphere_points(Vec<3>::Constant(0.5), 0.25, n); }
-PointSet<3> torus(int n) { return torus_points(Vec<3>::Constant(0.5), 0.175, 0.075, n); }
+PointSet<3> sphere(int n) {
+  return sphere_points(Vec<3>::Constant(0.5), 0.25, n);
+}
+PointSet<3> torus(int n) {
+  return torus_points(Vec<3>::Constant(0.5), 0.175, 0.075, n);
+}
 
 void register_all() {
   for (int cells : {256, 1024, 4096, 16384, 65536}) {
