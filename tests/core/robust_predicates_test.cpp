@@ -1,0 +1,175 @@
+// Orientation and in-sphere signs against an exact rational oracle, in 2D and 3D, on random,
+// degenerate (lattice), nearly degenerate and badly scaled inputs.
+#include "core/robust_predicates.h"
+
+#include <gtest/gtest.h>
+
+// GCC 12 reports a false maybe-uninitialized inside Boost.Multiprecision's limb storage.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/multiprecision/cpp_int.hpp>
+#pragma GCC diagnostic pop
+#include <cmath>
+#include <random>
+
+#include "tests/point_sets.h"
+
+namespace cdf::test {
+namespace {
+
+using Rational = boost::multiprecision::cpp_rational;  // built from a double exactly
+
+template <class T>
+class RobustPredicatesTest : public ::testing::Test {};
+TYPED_TEST_SUITE(RobustPredicatesTest, BothDims);
+
+/// Determinant by Gaussian elimination over the rationals: a different algorithm from the
+/// predicates' Laplace expansion in integers.
+Rational det(std::vector<std::vector<Rational>> m) {
+  const std::size_t n = m.size();
+  Rational d = 1;
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t pivot = c;
+    while (pivot < n && m[pivot][c] == 0) ++pivot;
+    if (pivot == n) return 0;
+    if (pivot != c) {
+      std::swap(m[pivot], m[c]);
+      d = -d;
+    }
+    d *= m[c][c];
+    for (std::size_t r = c + 1; r < n; ++r) {
+      const Rational f = m[r][c] / m[c][c];
+      for (std::size_t k = c; k < n; ++k) m[r][k] -= f * m[c][k];
+    }
+  }
+  return d;
+}
+
+int sign(const Rational& v) {
+  return v > 0 ? 1 : (v < 0 ? -1 : 0);
+}
+
+template <int D>
+int oracle_orientation(const std::array<Vec<D>, D + 1>& p) {
+  std::vector<std::vector<Rational>> m(D, std::vector<Rational>(D));
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) m[r][c] = Rational(p[r][c]) - Rational(p[D][c]);
+  return sign(det(m));
+}
+
+template <int D>
+int oracle_lifted(const std::array<Vec<D>, D + 1>& s, const Vec<D>& x) {
+  std::vector<std::vector<Rational>> m(D + 1, std::vector<Rational>(D + 1));
+  for (int r = 0; r <= D; ++r) {
+    Rational lift = 0;
+    for (int c = 0; c < D; ++c) {
+      m[r][c] = Rational(s[r][c]) - Rational(x[c]);
+      lift += m[r][c] * m[r][c];
+    }
+    m[r][D] = lift;
+  }
+  return sign(det(m));
+}
+
+template <int D>
+void expect_oracle(const std::array<Vec<D>, D + 1>& s, const Vec<D>& x) {
+  const int o = oracle_orientation<D>(s);
+  ASSERT_EQ(orientation<D>(s), o);
+  ASSERT_EQ(lifted_sign<D>(s, x), oracle_lifted<D>(s, x));
+  if (o != 0) {
+    ASSERT_EQ(in_sphere<D>(s, x), oracle_lifted<D>(s, x) * o);
+  }
+}
+
+TYPED_TEST(RobustPredicatesTest, RandomInputsAgreeWithTheOracle) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 2000; ++t) {
+    std::array<Vec<D>, D + 1> s;
+    Vec<D> x;
+    for (auto& p : s)
+      for (int i = 0; i < D; ++i) p[i] = u(rng);
+    for (int i = 0; i < D; ++i) x[i] = u(rng);
+    expect_oracle<D>(s, x);
+  }
+}
+
+TYPED_TEST(RobustPredicatesTest, LatticeDegeneraciesAreExactZeros) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(2);
+  std::uniform_int_distribution<int> coord(0, 3);
+  int zeros = 0;
+  for (int t = 0; t < 3000; ++t) {
+    std::array<Vec<D>, D + 1> s;
+    Vec<D> x;
+    for (auto& p : s)
+      for (int i = 0; i < D; ++i) p[i] = 0.1 * coord(rng);  // 0.1 is not exact: no shortcuts
+    for (int i = 0; i < D; ++i) x[i] = 0.1 * coord(rng);
+    expect_oracle<D>(s, x);
+    zeros += orientation<D>(s) == 0 || (orientation<D>(s) != 0 && in_sphere<D>(s, x) == 0);
+  }
+  EXPECT_GT(zeros, 100);  // the lattice really does produce degenerate cases
+}
+
+TYPED_TEST(RobustPredicatesTest, NearlyDegenerateInputs) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, 1);
+  for (int t = 0; t < 2000; ++t) {
+    // Points on one sphere (rounded onto doubles) and x one ulp-scale step off another point.
+    std::array<Vec<D>, D + 1> s;
+    const Vec<D> centre = Vec<D>::Constant(u(rng));
+    for (auto& p : s) {
+      Vec<D> v;
+      for (int i = 0; i < D; ++i) v[i] = g(rng);
+      p = centre + 0.5 * v.normalized();
+    }
+    Vec<D> v;
+    for (int i = 0; i < D; ++i) v[i] = g(rng);
+    Vec<D> x = centre + 0.5 * v.normalized();
+    x[0] = std::nextafter(x[0], t % 2 ? 2.0 : -2.0);
+    expect_oracle<D>(s, x);
+    // Collinear / coplanar up to rounding: the last point on the segment of the first two.
+    std::array<Vec<D>, D + 1> flat = s;
+    flat[D] = s[0] + u(rng) * (s[1] - s[0]);
+    expect_oracle<D>(flat, x);
+  }
+}
+
+TYPED_TEST(RobustPredicatesTest, BadlyScaledInputs) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (double scale : {1e-300, 1e-150, 1e150, 1e300}) {
+    for (int t = 0; t < 200; ++t) {
+      std::array<Vec<D>, D + 1> s;
+      Vec<D> x;
+      for (auto& p : s)
+        for (int i = 0; i < D; ++i) p[i] = scale * u(rng);
+      for (int i = 0; i < D; ++i) x[i] = scale * u(rng);
+      expect_oracle<D>(s, x);
+    }
+  }
+}
+
+TYPED_TEST(RobustPredicatesTest, VerticesLieOnTheirSphere) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 500; ++t) {
+    std::array<Vec<D>, D + 1> s;
+    for (auto& p : s)
+      for (int i = 0; i < D; ++i) p[i] = u(rng);
+    if (orientation<D>(s) == 0) continue;
+    for (const Vec<D>& v : s) ASSERT_EQ(in_sphere<D>(s, v), 0);
+    ASSERT_EQ(in_sphere<D>(s, Vec<D>::Constant(1e6)), -1);
+    Vec<D> centroid = Vec<D>::Zero();
+    for (const Vec<D>& v : s) centroid += v / (D + 1);
+    ASSERT_EQ(in_sphere<D>(s, centroid), 1);
+  }
+}
+
+}  // namespace
+}  // namespace cdf::test
