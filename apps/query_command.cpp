@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "algorithms/field_job.h"
+#include "algorithms/point_query.h"
 #include "apps/command_line.h"
 #include "apps/commands.h"
 #include "core/errors.h"
@@ -16,7 +16,8 @@ namespace {
 constexpr const char* usage =
     "usage: cdfmesh query --points FILE [--dim 2|3] [--root X0,Y0[,Z0],SIDE] --at X,Y[,Z]\n"
     "Prints the exact nearest squared distance at the position and every closest point:\n"
-    "a CSV row dist2,closest (space-separated 0-based indices).";
+    "a CSV row dist2,closest (space-separated 0-based indices). The field is refined only\n"
+    "along the path to the position.";
 
 template <int D>
 int query(const po::variables_map& vm) {
@@ -27,21 +28,17 @@ int query(const po::variables_map& vm) {
                      std::to_string(at.size()));
   Vec<D> x;
   for (int i = 0; i < D; ++i) x[i] = at[i];
-  FieldJob<D> job;
-  job.refinement = Refinement::short_lists;
-  job.root = vm.count("root") ? parse_root<D>(get(vm, "root")) : default_root(points, 0);
-  if (!Box<D>::cube(job.root->lo, job.root->side).contains(x)) {
+  Cube<D> root = vm.count("root") ? parse_root<D>(get(vm, "root")) : default_root(points, 0);
+  if (!Box<D>::cube(root.lo, root.side).contains(x)) {
     // The default root grows to take the position in, so any query inside the data's reach works.
     if (vm.count("root")) throw InputError("--at: the position is outside --root");
     Box<D> b = points.bounds();
     b.lo = b.lo.cwiseMin(x);
     b.hi = b.hi.cwiseMax(x);
     const double side = 1.1 * (b.hi - b.lo).maxCoeff();
-    job.root = Cube<D>{(b.lo + b.hi) / 2 - Vec<D>::Constant(side / 2), side};
+    root = Cube<D>{(b.lo + b.hi) / 2 - Vec<D>::Constant(side / 2), side};
   }
-  job.options.min_leaf = std::ldexp(job.root->side, -Tree<D>::max_depth);
-  const Field<D> field = build_field(points, job);
-  const Closest c = closest(field, x);
+  const Closest c = query_point(points, root, x);
   std::printf("dist2,closest\n%.17g,", c.dist2);
   for (std::size_t k = 0; k < c.points.size(); ++k)
     std::printf(k ? " %u" : "%u", index(c.points[k]));
