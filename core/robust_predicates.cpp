@@ -62,15 +62,16 @@ int sign_of(const Exact& v) {
 template <int D, int M>
 std::array<std::array<Exact, D>, M> to_integers(const std::array<Vec<D>, M>& points) {
   int low = std::numeric_limits<int>::max();
-  for (const auto& p : points)
-    for (int i = 0; i < D; ++i)
-      if (p[i] != 0) {
-        int e = 0;
-        std::frexp(p[i], &e);
-        low = std::min(low, e - 53);
-      }
+  for (const auto& p : points) {
+    for (int i = 0; i < D; ++i) {
+      if (p[i] == 0) continue;
+      int e = 0;
+      std::frexp(p[i], &e);
+      low = std::min(low, e - 53);
+    }
+  }
   std::array<std::array<Exact, D>, M> out;
-  for (int k = 0; k < M; ++k)
+  for (int k = 0; k < M; ++k) {
     for (int i = 0; i < D; ++i) {
       const double v = points[k][i];
       if (v == 0) {
@@ -82,6 +83,7 @@ std::array<std::array<Exact, D>, M> to_integers(const std::array<Vec<D>, M>& poi
       const auto mantissa = static_cast<long long>(std::ldexp(f, 53));
       out[k][i] = Exact(mantissa) << (e - 53 - low);
     }
+  }
   return out;
 }
 
