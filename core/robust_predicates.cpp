@@ -14,20 +14,29 @@ namespace {
 
 using Exact = boost::multiprecision::cpp_int;
 
-/// Determinant and permanent of an n x n matrix by Laplace expansion along the first row
-/// (n <= 4 here); the permanent of |M| bounds every product the determinant sums.
 template <class T, int N>
-T determinant(const std::array<std::array<T, N>, N>& m) {
+using Matrix = std::array<std::array<T, N>, N>;
+
+/// The matrix without its first row and column c.
+template <class T, int N>
+Matrix<T, N - 1> minor_of(const Matrix<T, N>& m, int c) {
+  Matrix<T, N - 1> out;
+  for (int r = 1; r < N; ++r)
+    for (int k = 0, j = 0; k < N; ++k)
+      if (k != c) out[r - 1][j++] = m[r][k];
+  return out;
+}
+
+/// Determinant and permanent by Laplace expansion along the first row (N <= 4 here); the
+/// permanent of |M| bounds every product the determinant sums.
+template <class T, int N>
+T determinant(const Matrix<T, N>& m) {
   if constexpr (N == 1) {
     return m[0][0];
   } else {
     T sum = 0;
     for (int c = 0; c < N; ++c) {
-      std::array<std::array<T, N - 1>, N - 1> minor;
-      for (int r = 1; r < N; ++r)
-        for (int k = 0, j = 0; k < N; ++k)
-          if (k != c) minor[r - 1][j++] = m[r][k];
-      const T term = m[0][c] * determinant<T, N - 1>(minor);
+      const T term = m[0][c] * determinant<T, N - 1>(minor_of<T, N>(m, c));
       if (c % 2)
         sum -= term;
       else
@@ -38,18 +47,13 @@ T determinant(const std::array<std::array<T, N>, N>& m) {
 }
 
 template <int N>
-double permanent(const std::array<std::array<double, N>, N>& m) {
+double permanent(const Matrix<double, N>& m) {
   if constexpr (N == 1) {
     return std::abs(m[0][0]);
   } else {
     double sum = 0;
-    for (int c = 0; c < N; ++c) {
-      std::array<std::array<double, N - 1>, N - 1> minor;
-      for (int r = 1; r < N; ++r)
-        for (int k = 0, j = 0; k < N; ++k)
-          if (k != c) minor[r - 1][j++] = m[r][k];
-      sum += std::abs(m[0][c]) * permanent<N - 1>(minor);
-    }
+    for (int c = 0; c < N; ++c)
+      sum += std::abs(m[0][c]) * permanent<N - 1>(minor_of<double, N>(m, c));
     return sum;
   }
 }
@@ -89,7 +93,7 @@ std::array<std::array<Exact, D>, M> to_integers(const std::array<Vec<D>, M>& poi
 
 /// Certified sign of a determinant computed in double, or 2 when the bound cannot decide.
 template <int N>
-int filtered_sign(const std::array<std::array<double, N>, N>& m) {
+int filtered_sign(const Matrix<double, N>& m) {
   // Entries carry at most a few units of rounding each (differences, sums of squares), and the
   // expansion adds a few per level: 128 units of the permanent covers both with room to spare.
   const double det = determinant<double, N>(m);
