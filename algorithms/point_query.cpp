@@ -14,16 +14,8 @@ Closest query_point(const PointSet<D>& points, const Cube<D>& root,
   RefineOptions options;
   options.min_leaf = std::ldexp(root.side, -Tree<D>::max_depth);
   const ManyCandidates<D> many(points, short_limit);
-  const double cells = std::ldexp(1.0, Tree<D>::max_depth);
-  // Split a cell only if it holds x (its closed box, computed as the tree does up to rounding:
-  // a cell refined or not in error changes the cost, never the answer).
   const auto toward_x = [&](const CellView<D>& v) {
-    const double side = std::ldexp(root.side, -v.node.level);
-    for (int i = 0; i < D; ++i) {
-      const double lo = root.lo[i] + root.side * (v.node.anchor[i] / cells);
-      if (x[i] < lo - 1e-12 * side || x[i] > lo + side * (1 + 1e-12)) return false;
-    }
-    return many(v);
+    return v.tree.box(v.node).contains(x) && many(v);
   };
   const Field<D> field = refine_root_down(points, root, options, toward_x);
   return closest(field, x);

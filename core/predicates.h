@@ -13,13 +13,24 @@
 
 namespace cdf {
 
-/// What a predicate sees of a freshly evaluated cell.
+/// What a predicate sees of a freshly evaluated cell; `tree` gives its exact box.
 template <int D>
 struct CellView {
   const Node<D>& node;
   CellBounds bounds;
   std::span<const PointId> candidates;
+  const Tree<D>& tree;
 };
+
+/// Whether the candidates differ in `key` (a location, an object id): the test behind the
+/// several-candidates predicates.
+template <class Key>
+bool candidates_differ(std::span<const PointId> candidates, Key&& key) {
+  if (candidates.empty()) return false;
+  const auto first = key(candidates.front());
+  return std::any_of(candidates.begin() + 1, candidates.end(),
+                     [&](PointId p) { return key(p) != first; });
+}
 
 /// A distance level d with d^2 inside [dmin2, dmax2] (thesis 3.2.1).
 class CrossesLevel {
@@ -45,10 +56,7 @@ class SeveralLocations {
  public:
   explicit SeveralLocations(const PointSet<D>& points) : points_(points) {}
   bool operator()(const CellView<D>& c) const {
-    if (c.candidates.empty()) return false;
-    const Vec<D>& first = points_[c.candidates.front()];
-    return std::any_of(c.candidates.begin() + 1, c.candidates.end(),
-                       [&](PointId p) { return points_[p] != first; });
+    return candidates_differ(c.candidates, [&](PointId p) -> const Vec<D>& { return points_[p]; });
   }
 
  private:
@@ -76,10 +84,7 @@ class SeveralObjects {
  public:
   explicit SeveralObjects(const PointSet<D>& points) : points_(points) {}
   bool operator()(const CellView<D>& c) const {
-    if (c.candidates.empty()) return false;
-    const auto first = points_.object(c.candidates.front());
-    return std::any_of(c.candidates.begin() + 1, c.candidates.end(),
-                       [&](PointId p) { return points_.object(p) != first; });
+    return candidates_differ(c.candidates, [&](PointId p) { return points_.object(p); });
   }
 
  private:

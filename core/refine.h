@@ -64,7 +64,7 @@ class RootDown {
     const Node<D> node = field_.tree().node(n);
     const bool refine = node.level < max_depth_ &&
                         field_.tree().side(node.level) > options_.min_leaf &&
-                        split_(CellView<D>{node, bounds, mine});
+                        split_(CellView<D>{node, bounds, mine, field_.tree()});
     if (!refine) {
       if (field_.candidate_count() + mine.size() > options_.max_candidates)
         throw LimitError("refinement would store more than " +

@@ -200,7 +200,7 @@ TYPED_TEST(FieldTest, VoronoiLeavesAtMinimumSizeOnlyWhereSeveralCandidates) {
   for (NodeId n : f.tree().leaves()) {
     const double side = f.tree().side(f.tree().node(n).level);
     if (side > h) {
-      EXPECT_FALSE(SeveralLocations<D>(pts)({f.tree().node(n), {}, f.candidates(n)}));
+      EXPECT_FALSE(SeveralLocations<D>(pts)({f.tree().node(n), {}, f.candidates(n), f.tree()}));
     }
     EXPECT_GT(side, h / 2);
   }

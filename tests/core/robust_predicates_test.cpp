@@ -81,17 +81,28 @@ void expect_oracle(const std::array<Vec<D>, D + 1>& s, const Vec<D>& x) {
   }
 }
 
+/// A point with coordinates scale * u, u uniform in [-1, 1).
+template <int D>
+Vec<D> random_point(std::mt19937_64& rng, double scale = 1) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Vec<D> p;
+  for (int i = 0; i < D; ++i) p[i] = scale * u(rng);
+  return p;
+}
+
+template <int D>
+std::array<Vec<D>, D + 1> random_simplex(std::mt19937_64& rng, double scale = 1) {
+  std::array<Vec<D>, D + 1> s;
+  for (auto& p : s) p = random_point<D>(rng, scale);
+  return s;
+}
+
 TYPED_TEST(RobustPredicatesTest, RandomInputsAgreeWithTheOracle) {
   constexpr int D = TypeParam::value;
   std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int t = 0; t < 2000; ++t) {
-    std::array<Vec<D>, D + 1> s;
-    Vec<D> x;
-    for (auto& p : s)
-      for (int i = 0; i < D; ++i) p[i] = u(rng);
-    for (int i = 0; i < D; ++i) x[i] = u(rng);
-    expect_oracle<D>(s, x);
+    const auto s = random_simplex<D>(rng);
+    expect_oracle<D>(s, random_point<D>(rng));
   }
 }
 
@@ -141,15 +152,10 @@ TYPED_TEST(RobustPredicatesTest, NearlyDegenerateInputs) {
 TYPED_TEST(RobustPredicatesTest, BadlyScaledInputs) {
   constexpr int D = TypeParam::value;
   std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (double scale : {1e-300, 1e-150, 1e150, 1e300}) {
     for (int t = 0; t < 200; ++t) {
-      std::array<Vec<D>, D + 1> s;
-      Vec<D> x;
-      for (auto& p : s)
-        for (int i = 0; i < D; ++i) p[i] = scale * u(rng);
-      for (int i = 0; i < D; ++i) x[i] = scale * u(rng);
-      expect_oracle<D>(s, x);
+      const auto s = random_simplex<D>(rng, scale);
+      expect_oracle<D>(s, random_point<D>(rng, scale));
     }
   }
 }
@@ -157,11 +163,8 @@ TYPED_TEST(RobustPredicatesTest, BadlyScaledInputs) {
 TYPED_TEST(RobustPredicatesTest, VerticesLieOnTheirSphere) {
   constexpr int D = TypeParam::value;
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int t = 0; t < 500; ++t) {
-    std::array<Vec<D>, D + 1> s;
-    for (auto& p : s)
-      for (int i = 0; i < D; ++i) p[i] = u(rng);
+    const auto s = random_simplex<D>(rng);
     if (orientation<D>(s) == 0) continue;
     for (const Vec<D>& v : s) ASSERT_EQ(in_sphere<D>(s, v), 0);
     ASSERT_EQ(in_sphere<D>(s, Vec<D>::Constant(1e6)), -1);
