@@ -18,6 +18,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(PNG REQUIRED)
 
 add_library(cdf_warnings INTERFACE)
 target_compile_options(cdf_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "algorithms/field_job.h"
+#include "algorithms/surface_mesh.h"
 #include "core/point_set.h"
+#include "dim2/png_io.h"
 
 namespace cdf {
 
@@ -19,10 +21,27 @@ struct FieldCase {
   FieldJob<2> job;
 };
 
+/// A surface-oriented meshing case (thesis Chapter 5): the surface, the job, the close view the
+/// thesis shows, and the image it was segmented from, if any.
+struct SurfaceCase {
+  std::string name;
+  std::string description;
+  Surface surface;
+  SurfaceJob job;
+  std::optional<Box<2>> window;
+  std::optional<GrayImage> image;
+};
+
 /// Names and one-line descriptions of every case, in listing order.
 std::vector<std::pair<std::string, std::string>> list_cases();
 
 /// @throw InputError naming the unknown case
 FieldCase field_case(const std::string& name);
+
+bool is_surface_case(const std::string& name);
+/// Names and descriptions of the surface cases, in listing order.
+std::vector<std::pair<std::string, std::string>> list_surface_cases();
+/// @throw InputError naming the unknown case
+SurfaceCase surface_case(const std::string& name);
 
 }  // namespace cdf

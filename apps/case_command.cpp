@@ -5,6 +5,7 @@
 #include "apps/command_line.h"
 #include "apps/commands.h"
 #include "apps/write_field.h"
+#include "apps/write_surface.h"
 #include "core/errors.h"
 
 namespace cdf::app {
@@ -14,6 +15,20 @@ constexpr const char* usage =
     "usage: cdfmesh case NAME --out DIR\n"
     "       cdfmesh case --list\n"
     "Runs a built-in case with the thesis's parameters and writes its outputs into DIR.";
+
+int run_surface_case(const std::string& name, const std::string& dir) {
+  SurfaceCase c = surface_case(name);
+  Progress progress(c.name);
+  c.job.progress = [&](std::size_t n) { progress(n); };
+  const SurfaceMesh result = mesh_surface(c.surface, c.job);
+  progress.finish(result.field.tree().leaf_count());
+  write_surface(result, dir, c.window);
+  if (c.image) write_png(*c.image, (std::filesystem::path(dir) / "input.png").string());
+  std::cout << c.name << ": " << result.points->size() << " surface points, "
+            << result.mesh.nodes.size() << " nodes, " << result.mesh.polygon_count()
+            << " polygons -> " << dir << "\n";
+  return 0;
+}
 
 }  // namespace
 
@@ -42,6 +57,8 @@ int run_case(const std::vector<std::string>& args) {
   }
   if (!vm.count("name")) throw InputError("case: name a case (cdfmesh case --list shows them)");
   if (!vm.count("out")) throw InputError("case: --out DIR is required");
+  if (is_surface_case(vm["name"].as<std::string>()))
+    return run_surface_case(vm["name"].as<std::string>(), vm["out"].as<std::string>());
   FieldCase c = field_case(vm["name"].as<std::string>());
   const std::filesystem::path dir = vm["out"].as<std::string>();
   Progress progress(c.name);

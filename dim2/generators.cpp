@@ -1,5 +1,7 @@
 #include "dim2/generators.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +14,27 @@ PointSet<2> circle_points(const Vec<2>& centre, double radius, int n) {
   for (int k = 0; k < n; ++k) {
     const double a = 2 * std::numbers::pi * k / n;
     pts.push_back(centre + radius * Vec<2>(std::cos(a), std::sin(a)));
+  }
+  return PointSet<2>(std::move(pts));
+}
+
+PointSet<2> ellipse_points(const Vec<2>& centre, double a, double b, int n) {
+  std::vector<Vec<2>> pts;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * std::numbers::pi * k / n;
+    pts.push_back(centre + Vec<2>(a * std::cos(t), b * std::sin(t)));
+  }
+  return PointSet<2>(std::move(pts));
+}
+
+PointSet<2> rectangle_points(const Vec<2>& lo, const Vec<2>& hi, double spacing) {
+  const std::array<Vec<2>, 4> corners = {lo, Vec<2>(hi.x(), lo.y()), hi, Vec<2>(lo.x(), hi.y())};
+  std::vector<Vec<2>> pts;
+  for (int side = 0; side < 4; ++side) {
+    const Vec<2>& a = corners[side];
+    const Vec<2>& b = corners[(side + 1) % 4];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int k = 0; k < n; ++k) pts.push_back(a + (b - a) * (double(k) / n));
   }
   return PointSet<2>(std::move(pts));
 }

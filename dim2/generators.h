@@ -14,6 +14,15 @@ PointSet<2> circle_points(const Vec<2>& centre, double radius, int n);
 /// n points evenly spaced in x on y = amplitude * sin(x) for x in [x0, x1].
 PointSet<2> sine_points(double x0, double x1, double amplitude, int n);
 
+/// n points evenly spaced in angle on the ellipse with semi-axes a (along x) and b (along y),
+/// counter-clockwise from angle 0.
+PointSet<2> ellipse_points(const Vec<2>& centre, double a, double b, int n);
+
+/// Points counter-clockwise around the boundary of the box [lo, hi] at spacing at most `spacing`,
+/// every corner included, starting at lo.
+/// @pre lo < hi componentwise, spacing > 0
+PointSet<2> rectangle_points(const Vec<2>& lo, const Vec<2>& hi, double spacing);
+
 /// A NACA 4-digit airfoil MPXX of unit chord from (0, 0) to (1, 0) with a closed trailing edge,
 /// sampled with cosine spacing: n points counter-clockwise from the trailing edge along the
 /// upper surface to the leading edge and back along the lower one (trailing edge once).

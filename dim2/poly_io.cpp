@@ -122,4 +122,18 @@ PointSet<2> sample_segments(const PolyFile& poly, int per_segment) {
   return PointSet<2>(std::move(pts), std::move(objects));
 }
 
+Surface poly_surface(const PolyFile& poly, int per_segment) {
+  Surface s{sample_segments(poly, per_segment), {}};
+  const auto n = static_cast<std::uint32_t>(per_segment);
+  std::vector<std::uint32_t> at_vertex(poly.vertices.size(), UINT32_MAX);
+  for (std::uint32_t i = 0; i < poly.segments.size(); ++i)
+    if (at_vertex[poly.segments[i][0]] == UINT32_MAX) at_vertex[poly.segments[i][0]] = i * n;
+  for (std::uint32_t i = 0; i < poly.segments.size(); ++i) {
+    link_chain(s.links, i * n, n, false);
+    const std::uint32_t end = at_vertex[poly.segments[i][1]];
+    if (end != UINT32_MAX) s.links.push_back({i * n + n - 1, end});
+  }
+  return s;
+}
+
 }  // namespace cdf

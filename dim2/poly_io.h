@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/point_set.h"
+#include "dim2/surface.h"
 
 namespace cdf {
 
@@ -36,5 +37,10 @@ PolyFile read_poly_file(const std::string& path);
 /// belongs to.
 /// @pre per_segment >= 1
 PointSet<2> sample_segments(const PolyFile& poly, int per_segment);
+
+/// The sampled segments as a surface: sample_segments's points, linked in order along each
+/// segment, and each segment's last sample to the sample at its end vertex (the first sample of
+/// the segments that start there), so the links follow the boundary curves (thesis 5.1.5).
+Surface poly_surface(const PolyFile& poly, int per_segment);
 
 }  // namespace cdf

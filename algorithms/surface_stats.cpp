@@ -1,0 +1,58 @@
+#include "algorithms/surface_stats.h"
+
+#include <cstdio>
+#include <set>
+
+#include "dim2/mesh_quality.h"
+
+namespace cdf {
+namespace {
+
+std::string real(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+void write_surface_stats(const SurfaceMesh& r, std::ostream& out) {
+  const PolygonMesh& m = r.mesh;
+  std::set<std::uint32_t> objects;
+  for (std::uint32_t p = 0; p < r.points->size(); ++p) objects.insert(r.points->object(PointId{p}));
+  const CorrespondenceKinds kinds = classify_correspondences(m);
+  const Repairs& rep = m.repairs;
+  out << "{\n  \"surface_points\": " << r.points->size() << ",\n  \"objects\": " << objects.size()
+      << ",\n  \"levels\": " << r.levels.size()
+      << ",\n  \"leaves\": " << r.field.tree().leaf_count() << ",\n  \"nodes\": " << m.nodes.size()
+      << ",\n  \"edges\": " << m.edges.size() << ",\n  \"polygons\": " << m.polygon_count();
+  if (m.polygon_count() > 0) {
+    const MeshQuality q = mesh_quality(m);
+    out << ",\n  \"max_edges_per_polygon\": " << q.max_edges_per_polygon
+        << ",\n  \"quality\": {\"min_angle\": " << real(q.min_angle)
+        << ", \"max_angle\": " << real(q.max_angle)
+        << ", \"min_aspect_ratio\": " << real(q.min_aspect_ratio)
+        << ", \"max_aspect_ratio\": " << real(q.max_aspect_ratio) << "}";
+  } else {
+    out << ",\n  \"max_edges_per_polygon\": 0,\n  \"quality\": null";
+  }
+  out << ",\n  \"correspondences\": {\"1-1\": " << kinds.one_to_one << ", \"2-1\": " << kinds.shock
+      << ", \"1-2\": " << kinds.fan << ", \"to_merged\": " << kinds.to_merged
+      << ", \"vanishing_fronts\": " << r.search.vanishing
+      << ", \"unmatched\": " << r.search.unmatched << "}"
+      << ",\n  \"collapsed\": " << r.collapsed
+      << ",\n  \"repairs\": {\"coincident\": " << rep.coincident
+      << ", \"crossing\": " << rep.crossing << ", \"hanging\": " << rep.hanging
+      << ", \"bridge\": " << rep.bridge << ", \"pinch\": " << rep.pinch
+      << ", \"hole\": " << rep.hole << ", \"island\": " << rep.island
+      << ", \"isolated\": " << rep.isolated << ", \"total\": " << rep.total() << "}"
+      << ",\n  \"seconds\": {";
+  double total = 0;
+  for (const auto& [phase, s] : r.seconds) {
+    out << '"' << phase << "\": " << real(s) << ", ";
+    total += s;
+  }
+  out << "\"total\": " << real(total) << "}\n}\n";
+}
+
+}  // namespace cdf

@@ -1,0 +1,102 @@
+#include <iostream>
+
+#include "algorithms/surface_mesh.h"
+#include "apps/command_line.h"
+#include "apps/commands.h"
+#include "apps/write_surface.h"
+#include "core/errors.h"
+#include "core/levels.h"
+#include "core/point_io.h"
+#include "core/root.h"
+#include "dim2/image_surface.h"
+#include "dim2/poly_io.h"
+
+namespace cdf::app {
+namespace {
+
+constexpr const char* usage =
+    "usage: cdfmesh surface (--points FILE | --poly FILE [--per-segment N] |\n"
+    "                        --image FILE.png [--threshold T] [--thick])\n"
+    "                       --levels SPEC --min-leaf H [--subsamples N]\n"
+    "                       [--merge interior,between] [--collapse TOL] [--root X0,Y0,SIDE]\n"
+    "                       [--window X0,Y0,X1,Y1] [--max-leaves N] --out DIR\n"
+    "Surface-oriented meshing (thesis 4.1): offset contours, normal correspondences, merged\n"
+    "regions and polygons, written as nodes/edges/polygons CSV, mesh.vtu, mesh.msh, figure.svg\n"
+    "and stats.json in DIR.";
+
+MergeKinds parse_merge(const std::string& text) {
+  MergeKinds kinds;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string kind = text.substr(at, comma - at);
+    if (kind == "interior") {
+      kinds.interior = true;
+    } else if (kind == "between") {
+      kinds.between = true;
+    } else {
+      throw InputError("--merge: expected interior, between or both, not '" + kind + "'");
+    }
+    at = comma + 1;
+  }
+  return kinds;
+}
+
+Surface read_surface(const po::variables_map& vm) {
+  const int sources = int(vm.count("points") + vm.count("poly") + vm.count("image"));
+  if (sources != 1) throw InputError("give exactly one of --points, --poly and --image");
+  if (vm.count("points")) return {read_points_file<2>(get(vm, "points")), {}};
+  if (vm.count("poly")) {
+    const int per_segment = int(get_whole(vm, "per-segment", 1, 1, 1 << 20));
+    return poly_surface(read_poly_file(get(vm, "poly")), per_segment);
+  }
+  ImageSurfaceOptions options;
+  options.threshold = int(get_whole(vm, "threshold", -1, 0, 255));
+  options.thick = vm.count("thick") > 0;
+  const std::string path = get(vm, "image");
+  return image_surface(read_png(path), options, path);
+}
+
+}  // namespace
+
+int run_surface(const std::vector<std::string>& args) {
+  po::options_description o("surface options");
+  o.add_options()("points", po::value<std::string>(),
+                  "surface points file (optional object column)")(
+      "poly", po::value<std::string>(), "Triangle .poly file of boundary segments")(
+      "per-segment", po::value<std::string>(), "with --poly: points per segment (1: each start)")(
+      "image", po::value<std::string>(), "PNG image; objects are the dark pixels")(
+      "threshold", po::value<std::string>(), "with --image: grey value 0..255 (default: Otsu's)")(
+      "thick", "with --image: also sample the object pixels (viscous spacing)")(
+      "levels", po::value<std::string>()->required(), "D1,D2,... or geom:FIRST,GROWTH,COUNT")(
+      "min-leaf", po::value<std::string>()->required(), "leaf size at the levels")(
+      "subsamples", po::value<std::string>(), "sub-boxes per axis for node coordinates (5)")(
+      "merge", po::value<std::string>(), "merged regions: interior, between or interior,between")(
+      "collapse", po::value<std::string>(), "collapse edges shorter than TOL (0: none)")(
+      "root", po::value<std::string>(), "root square X0,Y0,SIDE (default: around the surface)")(
+      "window", po::value<std::string>(), "figure.svg shows only X0,Y0,X1,Y1")(
+      "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
+      "out", po::value<std::string>()->required(), "output directory (created if missing)");
+  po::variables_map vm;
+  if (!parse(args, o, vm, usage)) return 0;
+  SurfaceJob job;
+  job.levels = parse_levels(get(vm, "levels"));
+  job.min_leaf = get_real(vm, "min-leaf", 0);
+  job.subsamples = int(get_whole(vm, "subsamples", 5, 1, 64));
+  if (vm.count("merge")) job.merge = parse_merge(get(vm, "merge"));
+  job.collapse = get_real(vm, "collapse", 0);
+  if (job.collapse < 0) throw InputError("--collapse: must not be negative");
+  if (vm.count("root")) job.root = parse_root<2>(get(vm, "root"));
+  job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+  std::optional<Box<2>> window;
+  if (vm.count("window")) window = parse_window(get(vm, "window"));
+  const Surface surface = read_surface(vm);
+  Progress progress("meshing");
+  job.progress = [&](std::size_t n) { progress(n); };
+  const SurfaceMesh result = mesh_surface(surface, job);
+  progress.finish(result.field.tree().leaf_count());
+  write_surface(result, get(vm, "out"), window);
+  return 0;
+}
+
+}  // namespace cdf::app

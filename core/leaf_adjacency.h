@@ -1,0 +1,53 @@
+/// @file
+/// Every leaf's neighbours at once, in flat arrays: the graph that flood fills, connectivity and
+/// local-maximum tests walk many times over, found once by the exact integer walk of neighbours.h.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/neighbours.h"
+
+namespace cdf {
+
+template <int D>
+class LeafAdjacency {
+ public:
+  struct Neighbour {
+    std::uint32_t leaf;  ///< dense leaf number
+    Contact contact;     ///< face or corner
+  };
+
+  explicit LeafAdjacency(const Tree<D>& tree)
+      : leaves_(tree.leaves()), dense_(tree.size(), none), begin_{0} {
+    for (std::uint32_t i = 0; i < leaves_.size(); ++i) dense_[index(leaves_[i])] = i;
+    std::vector<NodeId> found;
+    for (const NodeId leaf : leaves_) {
+      found.clear();
+      neighbours(tree, leaf, Neighbourhood::all, found);
+      for (const NodeId m : found) list_.push_back({dense_[index(m)], contact(tree, leaf, m)});
+      begin_.push_back(static_cast<std::uint32_t>(list_.size()));
+    }
+  }
+
+  static constexpr std::uint32_t none = UINT32_MAX;
+
+  std::size_t size() const { return leaves_.size(); }
+  /// Leaves in Morton order; dense leaf number i is leaves()[i].
+  const std::vector<NodeId>& leaves() const { return leaves_; }
+  NodeId leaf(std::uint32_t i) const { return leaves_[i]; }
+  /// The dense number of a tree node, `none` for an internal node.
+  std::uint32_t dense(NodeId n) const { return dense_[index(n)]; }
+  std::span<const Neighbour> neighbours_of(std::uint32_t i) const {
+    return {list_.data() + begin_[i], begin_[i + 1] - begin_[i]};
+  }
+
+ private:
+  std::vector<NodeId> leaves_;
+  std::vector<std::uint32_t> dense_;
+  std::vector<std::uint32_t> begin_;
+  std::vector<Neighbour> list_;
+};
+
+}  // namespace cdf

@@ -1,0 +1,54 @@
+/// @file
+/// A leaf split into parts^D equal sub-boxes and evaluated from its candidates (thesis 3.3.1):
+/// the exact minimum over each sub-box and the exact field at every sub-box corner. A sub-box
+/// whose minimum is at most d^2 and one of whose corners is at least d^2 surely holds the level d
+/// (the field is continuous); the thesis's loose maximum could not promise that.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/field.h"
+
+namespace cdf {
+
+template <int D>
+class LeafSampler {
+ public:
+  /// @pre 1 <= parts <= CellEvaluator<D>::max_subsamples
+  LeafSampler(const Field<D>& field, int parts);
+
+  /// Evaluates the sub-boxes of `leaf` from its candidates.
+  /// @pre field.tree().is_leaf(leaf) and the leaf has candidates
+  void sample(NodeId leaf);
+
+  int parts() const { return parts_; }
+  int sub_count() const { return static_cast<int>(sub_min2_.size()); }
+  /// The position of sub-box s along each axis, in [0, parts).
+  std::array<int, D> sub_index(int s) const;
+  double sub_min2(int s) const { return sub_min2_[s]; }
+  /// The largest corner value of sub-box s: attained, so a lower bound of its true maximum.
+  double sub_corner_max2(int s) const;
+  bool crosses(int s, double d2) const { return sub_min2(s) <= d2 && d2 <= sub_corner_max2(s); }
+  Vec<D> sub_midpoint(int s) const;
+  /// Whether the corners of sub-box s have nearest points of different objects.
+  bool objects_differ(int s) const;
+
+ private:
+  int corner(const std::array<int, D>& c) const;
+
+  const Field<D>& field_;
+  int parts_;
+  std::array<std::vector<double>, D> edges_;        ///< sub-box edges along each axis, parts + 1
+  std::array<std::vector<double>, D> corner_axis_;  ///< one candidate's squared axis distances
+  std::array<std::vector<double>, D> sub_axis_;
+  std::vector<double> corner2_;               ///< field at the (parts + 1)^D corners
+  std::vector<std::uint32_t> corner_object_;  ///< object of a nearest point at each corner
+  std::vector<double> sub_min2_;
+};
+
+extern template class LeafSampler<2>;
+extern template class LeafSampler<3>;
+
+}  // namespace cdf

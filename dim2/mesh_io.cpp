@@ -1,0 +1,163 @@
+#include "dim2/mesh_io.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <vector>
+
+#include "core/robust_predicates.h"
+
+namespace cdf {
+namespace {
+
+std::string real(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+int orient(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c) {
+  return orientation<2>({a, b, c});
+}
+
+}  // namespace
+
+void write_nodes_csv(const PolygonMesh& mesh, std::ostream& out) {
+  out << "x,y,level\n";
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+    out << real(mesh.nodes[n].x()) << ',' << real(mesh.nodes[n].y()) << ',' << mesh.levels[n]
+        << '\n';
+}
+
+void write_edges_csv(const PolygonMesh& mesh, std::ostream& out) {
+  out << "i,j\n";
+  for (const MeshEdge& e : mesh.edges) out << e.a << ',' << e.b << '\n';
+}
+
+void write_polygons_csv(const PolygonMesh& mesh, std::ostream& out) {
+  out << "n,nodes\n";
+  for (std::size_t p = 0; p < mesh.polygon_count(); ++p) {
+    const std::uint32_t b = mesh.polygon_begin[p], e = mesh.polygon_begin[p + 1];
+    out << e - b << ',';
+    for (std::uint32_t i = b; i < e; ++i) out << (i > b ? " " : "") << mesh.polygon_nodes[i];
+    out << '\n';
+  }
+}
+
+void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distance,
+                    std::ostream& out) {
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+         "<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+      << mesh.nodes.size() << "\" NumberOfCells=\"" << mesh.polygon_count()
+      << "\">\n<PointData Scalars=\"level\">\n"
+         "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
+  for (const int level : mesh.levels) out << level << '\n';
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
+  for (const double d : wall_distance) out << real(d) << '\n';
+  out << "</DataArray>\n</PointData>\n<Points>\n"
+         "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec<2>& x : mesh.nodes) out << real(x.x()) << ' ' << real(x.y()) << " 0\n";
+  out << "</DataArray>\n</Points>\n<Cells>\n"
+         "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < mesh.polygon_count(); ++p) {
+    for (std::uint32_t i = mesh.polygon_begin[p]; i < mesh.polygon_begin[p + 1]; ++i)
+      out << mesh.polygon_nodes[i] << ' ';
+    out << '\n';
+  }
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t p = 1; p <= mesh.polygon_count(); ++p) out << mesh.polygon_begin[p] << '\n';
+  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < mesh.polygon_count(); ++p) out << "7\n";
+  out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
+                         std::vector<std::array<std::uint32_t, 3>>& out) {
+  std::vector<std::uint32_t> ring(mesh.polygon_nodes.begin() + mesh.polygon_begin[polygon],
+                                  mesh.polygon_nodes.begin() + mesh.polygon_begin[polygon + 1]);
+  const auto at = [&](std::size_t i) -> const Vec<2>& { return mesh.nodes[ring[i]]; };
+  while (ring.size() > 3) {
+    const std::size_t n = ring.size();
+    std::size_t ear = n;
+    for (std::size_t i = 0; i < n && ear == n; ++i) {
+      const std::size_t u = (i + n - 1) % n, w = (i + 1) % n;
+      if (orient(at(u), at(i), at(w)) <= 0) continue;
+      bool empty = true;
+      for (std::size_t j = 0; j < n && empty; ++j) {
+        if (j == u || j == i || j == w) continue;
+        empty = !(orient(at(u), at(i), at(j)) >= 0 && orient(at(i), at(w), at(j)) >= 0 &&
+                  orient(at(w), at(u), at(j)) >= 0);
+      }
+      if (empty) ear = i;
+    }
+    // A simple polygon always has an ear; the fallback only guards against a broken invariant.
+    if (ear == n) ear = 1;
+    out.push_back({ring[(ear + n - 1) % n], ring[ear], ring[(ear + 1) % n]});
+    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(ear));
+  }
+  out.push_back({ring[0], ring[1], ring[2]});
+}
+
+void write_mesh_msh(const PolygonMesh& mesh, std::ostream& out) {
+  int outermost = 0;
+  for (const int level : mesh.levels) outermost = std::max(outermost, level);
+  std::vector<std::array<std::uint32_t, 2>> surface, outer;
+  for (const MeshEdge& e : mesh.edges) {
+    if (e.kind == EdgeKind::surface) surface.push_back({e.a, e.b});
+    if (e.kind == EdgeKind::contour && mesh.levels[e.a] == outermost &&
+        mesh.levels[e.b] == outermost)
+      outer.push_back({e.a, e.b});
+  }
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  for (std::size_t p = 0; p < mesh.polygon_count(); ++p) {
+    const std::uint32_t b = mesh.polygon_begin[p], n = mesh.polygon_begin[p + 1] - b;
+    if (n == 3) {
+      triangles.push_back(
+          {mesh.polygon_nodes[b], mesh.polygon_nodes[b + 1], mesh.polygon_nodes[b + 2]});
+    } else if (n == 4) {
+      quads.push_back({mesh.polygon_nodes[b], mesh.polygon_nodes[b + 1], mesh.polygon_nodes[b + 2],
+                       mesh.polygon_nodes[b + 3]});
+    } else {
+      triangulate_polygon(mesh, p, triangles);
+    }
+  }
+  Vec<2> lo = Vec<2>::Zero(), hi = Vec<2>::Zero();
+  if (!mesh.nodes.empty()) lo = hi = mesh.nodes[0];
+  for (const Vec<2>& x : mesh.nodes) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const std::string box =
+      real(lo.x()) + ' ' + real(lo.y()) + " 0 " + real(hi.x()) + ' ' + real(hi.y()) + " 0";
+  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+         "$PhysicalNames\n3\n1 1 \"surface\"\n1 2 \"outermost\"\n2 3 \"domain\"\n"
+         "$EndPhysicalNames\n$Entities\n0 2 1 0\n"
+      << "1 " << box << " 1 1 0\n2 " << box << " 1 2 0\n1 " << box << " 1 3 0\n$EndEntities\n";
+  const std::size_t n = mesh.nodes.size();
+  out << "$Nodes\n1 " << n << " 1 " << n << "\n2 1 0 " << n << '\n';
+  for (std::size_t i = 1; i <= n; ++i) out << i << '\n';
+  for (const Vec<2>& x : mesh.nodes) out << real(x.x()) << ' ' << real(x.y()) << " 0\n";
+  out << "$EndNodes\n";
+  const int blocks = !surface.empty() + !outer.empty() + !triangles.empty() + !quads.empty();
+  const std::size_t elements = surface.size() + outer.size() + triangles.size() + quads.size();
+  out << "$Elements\n" << blocks << ' ' << elements << " 1 " << elements << '\n';
+  std::size_t tag = 1;
+  const auto block = [&](int dim, int entity, int type, const auto& list) {
+    if (list.empty()) return;
+    out << dim << ' ' << entity << ' ' << type << ' ' << list.size() << '\n';
+    for (const auto& element : list) {
+      out << tag++;
+      for (const std::uint32_t v : element) out << ' ' << v + 1;
+      out << '\n';
+    }
+  };
+  block(1, 1, 1, surface);
+  block(1, 2, 1, outer);
+  block(2, 1, 2, triangles);
+  block(2, 1, 3, quads);
+  out << "$EndElements\n";
+}
+
+}  // namespace cdf

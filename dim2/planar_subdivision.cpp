@@ -1,0 +1,471 @@
+#include "dim2/planar_subdivision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+#include "core/robust_predicates.h"
+#include "dim2/edge_grid.h"
+
+namespace cdf {
+namespace {
+
+int orient(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c) {
+  return orientation<2>({a, b, c});
+}
+
+bool within_box(const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
+  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+}
+
+int sign(double v) {
+  return (v > 0) - (v < 0);
+}
+
+/// Same direction from v, for p and q collinear with v: compared coordinate by coordinate.
+bool same_direction(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
+  return sign(p.x() - v.x()) == sign(q.x() - v.x()) && sign(p.y() - v.y()) == sign(q.y() - v.y());
+}
+
+constexpr std::uint32_t none = UINT32_MAX;
+
+/// The repair loop over a graph whose edges are alive or dead, with half-edges 2e (a to b) and
+/// 2e + 1 (b to a) and faces traced from exact angular orders.
+class Subdivision {
+ public:
+  explicit Subdivision(const MeshGraph& graph)
+      : xy_(graph.xy), level_(graph.level_of), edges_(graph.edges) {}
+
+  PolygonMesh run() {
+    merge_coincident();
+    drop_crossings();
+    for (;;) {
+      remove_hanging();
+      trace_faces();
+      if (remove_bridges() || remove_pinches() || join_islands()) continue;
+      break;
+    }
+    return result();
+  }
+
+ private:
+  std::uint32_t origin(std::uint32_t h) const { return h & 1 ? edges_[h / 2].b : edges_[h / 2].a; }
+  std::uint32_t dest(std::uint32_t h) const { return origin(h ^ 1); }
+  double length2(const MeshEdge& e) const { return dist2<2>(xy_[e.a], xy_[e.b]); }
+  bool lexicographically_less(std::uint32_t u, std::uint32_t v) const {
+    return std::tie(xy_[u].x(), xy_[u].y()) < std::tie(xy_[v].x(), xy_[v].y());
+  }
+
+  /// Nodes at equal coordinates become one, the lowest level (merged last) representing them;
+  /// duplicate edges keep their strongest kind.
+  void merge_coincident() {
+    std::vector<std::uint32_t> order(xy_.size());
+    std::iota(order.begin(), order.end(), 0u);
+    const auto rank = [&](std::uint32_t n) {
+      return level_[n] == merged_level ? INT32_MAX : level_[n];
+    };
+    std::sort(order.begin(), order.end(), [&](std::uint32_t u, std::uint32_t v) {
+      return std::make_tuple(xy_[u].x(), xy_[u].y(), rank(u), u) <
+             std::make_tuple(xy_[v].x(), xy_[v].y(), rank(v), v);
+    });
+    std::vector<std::uint32_t> to(xy_.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const bool same = i > 0 && xy_[order[i]] == xy_[order[i - 1]];
+      to[order[i]] = same ? to[order[i - 1]] : order[i];
+      if (same) ++repairs_.coincident;
+    }
+    representative_.resize(xy_.size());
+    for (std::uint32_t n = 0; n < xy_.size(); ++n) representative_[n] = to[n] == n;
+    for (MeshEdge& e : edges_) {
+      e.a = to[e.a];
+      e.b = to[e.b];
+      if (e.a > e.b) std::swap(e.a, e.b);
+    }
+    std::erase_if(edges_, [](const MeshEdge& e) { return e.a == e.b; });
+    std::sort(edges_.begin(), edges_.end(), [](const MeshEdge& e, const MeshEdge& f) {
+      return std::tie(e.a, e.b, e.kind) < std::tie(f.a, f.b, f.kind);
+    });
+    edges_.erase(
+        std::unique(edges_.begin(), edges_.end(),
+                    [](const MeshEdge& e, const MeshEdge& f) { return e.a == f.a && e.b == f.b; }),
+        edges_.end());
+    used_.assign(xy_.size(), 0);
+    for (const MeshEdge& e : edges_) used_[e.a] = used_[e.b] = 1;
+  }
+
+  EdgeGrid grid_of_nodes(std::size_t expected, double typical) const {
+    Box<2> b{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};
+    for (std::size_t n = 0; n < xy_.size(); ++n) {
+      if (!used_[n]) continue;
+      b.lo = b.lo.cwiseMin(xy_[n]);
+      b.hi = b.hi.cwiseMax(xy_[n]);
+    }
+    if (b.lo.x() > b.hi.x()) b = {Vec<2>::Zero(), Vec<2>::Ones()};
+    return EdgeGrid(b, typical, expected);
+  }
+
+  /// Keeps each edge, strongest kind and then shortest first, unless it conflicts with one kept.
+  void drop_crossings() {
+    std::vector<std::uint32_t> order(edges_.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::vector<double> len2(edges_.size());
+    for (std::size_t e = 0; e < edges_.size(); ++e) len2[e] = length2(edges_[e]);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t e, std::uint32_t f) {
+      return std::tie(edges_[e].kind, len2[e], e) < std::tie(edges_[f].kind, len2[f], f);
+    });
+    double typical = 0;
+    if (!order.empty()) typical = std::sqrt(len2[order[order.size() / 2]]);
+    EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
+    alive_.assign(edges_.size(), 0);
+    for (const std::uint32_t e : order) {
+      const Vec<2>& a = xy_[edges_[e].a];
+      const Vec<2>& b = xy_[edges_[e].b];
+      bool clash = false;
+      grid.for_each_near(a, b, [&](std::uint32_t f) {
+        clash = clash || segments_conflict(a, b, xy_[edges_[f].a], xy_[edges_[f].b]);
+      });
+      if (clash) {
+        ++repairs_.crossing;
+        continue;
+      }
+      alive_[e] = 1;
+      grid.insert(e, a, b);
+    }
+  }
+
+  void remove_hanging() {
+    std::vector<std::uint32_t> degree(xy_.size(), 0);
+    std::vector<std::vector<std::uint32_t>> incident(xy_.size());
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (!alive_[e]) continue;
+      for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
+        ++degree[v];
+        incident[v].push_back(e);
+      }
+    }
+    std::vector<std::uint32_t> ends;
+    for (std::uint32_t v = 0; v < xy_.size(); ++v)
+      if (degree[v] == 1) ends.push_back(v);
+    while (!ends.empty()) {
+      const std::uint32_t v = ends.back();
+      ends.pop_back();
+      if (degree[v] != 1) continue;
+      for (const std::uint32_t e : incident[v]) {
+        if (!alive_[e]) continue;
+        alive_[e] = 0;
+        ++repairs_.hanging;
+        const std::uint32_t w = edges_[e].a == v ? edges_[e].b : edges_[e].a;
+        --degree[v];
+        if (--degree[w] == 1) ends.push_back(w);
+      }
+    }
+  }
+
+  void trace_faces() {
+    const std::size_t halves = 2 * edges_.size();
+    out_begin_.assign(xy_.size() + 1, 0);
+    for (std::uint32_t h = 0; h < halves; ++h)
+      if (alive_[h / 2]) ++out_begin_[origin(h) + 1];
+    std::partial_sum(out_begin_.begin(), out_begin_.end(), out_begin_.begin());
+    out_.assign(out_begin_.back(), 0);
+    std::vector<std::uint32_t> fill(out_begin_.begin(), out_begin_.end() - 1);
+    for (std::uint32_t h = 0; h < halves; ++h)
+      if (alive_[h / 2]) out_[fill[origin(h)]++] = h;
+    pos_.assign(halves, none);
+    for (std::uint32_t v = 0; v < xy_.size(); ++v) {
+      const Vec<2>& c = xy_[v];
+      // Counter-clockwise from the direction +x: upper half-plane first, then exact turns.
+      const auto lower = [&](const Vec<2>& p) {
+        return p.y() < c.y() || (p.y() == c.y() && p.x() < c.x());
+      };
+      std::sort(out_.begin() + out_begin_[v], out_.begin() + out_begin_[v + 1],
+                [&](std::uint32_t g, std::uint32_t h) {
+                  const Vec<2>& p = xy_[dest(g)];
+                  const Vec<2>& q = xy_[dest(h)];
+                  if (lower(p) != lower(q)) return !lower(p);
+                  return orient(c, p, q) > 0;
+                });
+      for (std::uint32_t i = out_begin_[v]; i < out_begin_[v + 1]; ++i)
+        pos_[out_[i]] = i - out_begin_[v];
+    }
+    face_.assign(halves, none);
+    face_first_.clear();
+    bounded_.clear();
+    for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
+      if (!alive_[h0 / 2] || face_[h0] != none) continue;
+      const auto f = static_cast<std::uint32_t>(face_first_.size());
+      face_first_.push_back(h0);
+      std::uint32_t low = h0, before_low = none, previous = none;
+      std::uint32_t h = h0;
+      do {
+        face_[h] = f;
+        if (h != h0 && lexicographically_less(origin(h), origin(low))) {
+          low = h;
+          before_low = previous;
+        }
+        previous = h;
+        h = next(h);
+      } while (h != h0);
+      if (before_low == none) before_low = previous;
+      // At its lowest-leftmost node a bounded face turns left; the outer face turns right.
+      bounded_.push_back(orient(xy_[origin(before_low)], xy_[origin(low)], xy_[dest(low)]) > 0);
+    }
+  }
+
+  /// The half-edge after h along its face (the face on h's left).
+  std::uint32_t next(std::uint32_t h) const {
+    const std::uint32_t v = dest(h);
+    const std::uint32_t degree = out_begin_[v + 1] - out_begin_[v];
+    return out_[out_begin_[v] + (pos_[h ^ 1] + degree - 1) % degree];
+  }
+
+  bool remove_bridges() {
+    bool any = false;
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (alive_[e] && face_[2 * e] == face_[2 * e + 1]) {
+        alive_[e] = 0;
+        ++repairs_.bridge;
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  /// Removes, in every bounded face that meets itself at a node, the weakest edge there.
+  bool remove_pinches() {
+    std::vector<std::uint32_t> seen(xy_.size(), none);
+    bool any = false;
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      if (!bounded_[f]) continue;
+      const std::uint32_t h0 = face_first_[f];
+      std::uint32_t h = h0, pinch = none;
+      do {
+        if (seen[origin(h)] == f) {
+          pinch = origin(h);
+          break;
+        }
+        seen[origin(h)] = f;
+        h = next(h);
+      } while (h != h0);
+      if (pinch == none) continue;
+      std::uint32_t worst = none;
+      h = h0;
+      do {
+        if (origin(h) == pinch || dest(h) == pinch) {
+          const std::uint32_t e = h / 2;
+          if (worst == none || std::make_tuple(edges_[e].kind, length2(edges_[e])) >
+                                   std::make_tuple(edges_[worst].kind, length2(edges_[worst])))
+            worst = e;
+        }
+        h = next(h);
+      } while (h != h0);
+      if (alive_[worst]) {
+        alive_[worst] = 0;
+        ++repairs_.pinch;
+        any = true;
+      }
+    }
+    return any;
+  }
+
+  std::vector<std::uint32_t> face_nodes(std::uint32_t f) const {
+    std::vector<std::uint32_t> nodes;
+    const std::uint32_t h0 = face_first_[f];
+    std::uint32_t h = h0;
+    do {
+      nodes.push_back(origin(h));
+      h = next(h);
+    } while (h != h0);
+    return nodes;
+  }
+
+  /// Winding number of the face's boundary about q, exactly; q is on no boundary edge.
+  bool inside(const std::vector<std::uint32_t>& ring, const Vec<2>& q) const {
+    int winding = 0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec<2>& a = xy_[ring[i]];
+      const Vec<2>& b = xy_[ring[(i + 1) % ring.size()]];
+      if (a.y() <= q.y() && q.y() < b.y() && orient(a, b, q) > 0) ++winding;
+      if (b.y() <= q.y() && q.y() < a.y() && orient(a, b, q) < 0) --winding;
+    }
+    return winding != 0;
+  }
+
+  double area(const std::vector<std::uint32_t>& ring) const {
+    double twice = 0;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec<2>& a = xy_[ring[i]];
+      const Vec<2>& b = xy_[ring[(i + 1) % ring.size()]];
+      twice += a.x() * b.y() - a.y() * b.x();
+    }
+    return 0.5 * twice;
+  }
+
+  /// Joins every component nested in a bounded face of another by two non-crossing edges, which
+  /// split the face with a hole into two; removes a component no such pair of edges reaches.
+  bool join_islands() {
+    std::vector<std::uint32_t> parent(xy_.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    const auto root = [&](std::uint32_t v) {
+      while (parent[v] != v) v = parent[v] = parent[parent[v]];
+      return v;
+    };
+    for (std::uint32_t e = 0; e < edges_.size(); ++e)
+      if (alive_[e]) parent[root(edges_[e].a)] = root(edges_[e].b);
+    std::vector<std::uint32_t> outer;  // the outer face of each component, by its root
+    std::vector<std::uint32_t> component_of_face(face_first_.size());
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      const std::uint32_t c = root(origin(face_first_[f]));
+      component_of_face[f] = c;
+      if (!bounded_[f]) outer.push_back(f);
+    }
+    if (outer.size() < 2) return false;
+    std::vector<std::vector<std::uint32_t>> rings(face_first_.size());
+    std::vector<Box<2>> boxes(face_first_.size());
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      if (!bounded_[f]) continue;
+      rings[f] = face_nodes(f);
+      boxes[f] = {xy_[rings[f][0]], xy_[rings[f][0]]};
+      for (const std::uint32_t v : rings[f]) {
+        boxes[f].lo = boxes[f].lo.cwiseMin(xy_[v]);
+        boxes[f].hi = boxes[f].hi.cwiseMax(xy_[v]);
+      }
+    }
+    EdgeGrid grid = grid_of_nodes(edges_.size(), 0);
+    for (std::uint32_t e = 0; e < edges_.size(); ++e)
+      if (alive_[e]) grid.insert(e, xy_[edges_[e].a], xy_[edges_[e].b]);
+    bool changed = false;
+    for (const std::uint32_t o : outer) {
+      const std::vector<std::uint32_t> island = face_nodes(o);
+      const Vec<2>& q = xy_[island[0]];
+      std::uint32_t around = none;
+      double around_area = HUGE_VAL;
+      for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+        if (!bounded_[f] || component_of_face[f] == component_of_face[o]) continue;
+        if (!within_box(q, boxes[f].lo, boxes[f].hi) || !inside(rings[f], q)) continue;
+        const double a = area(rings[f]);
+        if (a < around_area) {
+          around_area = a;
+          around = f;
+        }
+      }
+      if (around == none) continue;
+      changed = true;
+      if (!bridge_twice(island, rings[around], grid)) remove_component(component_of_face[o], root);
+    }
+    return changed;
+  }
+
+  bool visible(EdgeGrid& grid, std::uint32_t u, std::uint32_t w) {
+    bool clash = false;
+    grid.for_each_near(xy_[u], xy_[w], [&](std::uint32_t f) {
+      clash = clash ||
+              (alive_[f] && segments_conflict(xy_[u], xy_[w], xy_[edges_[f].a], xy_[edges_[f].b]));
+    });
+    return !clash;
+  }
+
+  bool bridge_twice(const std::vector<std::uint32_t>& island,
+                    const std::vector<std::uint32_t>& around, EdgeGrid& grid) {
+    std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
+    for (const std::uint32_t u : island)
+      for (const std::uint32_t w : around) pairs.emplace_back(dist2<2>(xy_[u], xy_[w]), u, w);
+    std::sort(pairs.begin(), pairs.end());
+    std::uint32_t first = none;
+    for (const auto& [d2, u, w] : pairs) {
+      if (first != none && (edges_[first].a == u || edges_[first].b == w)) continue;
+      if (!visible(grid, u, w)) continue;
+      edges_.push_back({u, w, EdgeKind::joining});
+      alive_.push_back(1);
+      const auto e = static_cast<std::uint32_t>(edges_.size() - 1);
+      grid.insert(e, xy_[u], xy_[w]);
+      ++repairs_.hole;
+      if (first != none) return true;
+      first = e;
+    }
+    if (first != none) {
+      alive_[first] = 0;
+      --repairs_.hole;
+    }
+    return false;
+  }
+
+  template <class Root>
+  void remove_component(std::uint32_t c, Root& root) {
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (alive_[e] && root(edges_[e].a) == c) {
+        alive_[e] = 0;
+        ++repairs_.island;
+      }
+    }
+  }
+
+  PolygonMesh result() {
+    PolygonMesh mesh;
+    std::vector<std::uint32_t> number(xy_.size(), none);
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (!alive_[e]) continue;
+      for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
+        if (number[v] != none) continue;
+        number[v] = static_cast<std::uint32_t>(mesh.nodes.size());
+        mesh.nodes.push_back(xy_[v]);
+        mesh.levels.push_back(level_[v]);
+      }
+    }
+    for (std::uint32_t v = 0; v < xy_.size(); ++v)
+      if (representative_[v] && number[v] == none) ++repairs_.isolated;
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (!alive_[e]) continue;
+      std::uint32_t a = number[edges_[e].a], b = number[edges_[e].b];
+      if (a > b) std::swap(a, b);
+      mesh.edges.push_back({a, b, edges_[e].kind});
+    }
+    std::sort(mesh.edges.begin(), mesh.edges.end(), [](const MeshEdge& e, const MeshEdge& f) {
+      return std::tie(e.a, e.b) < std::tie(f.a, f.b);
+    });
+    mesh.polygon_begin.push_back(0);
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      if (!bounded_[f]) continue;
+      for (const std::uint32_t v : face_nodes(f)) mesh.polygon_nodes.push_back(number[v]);
+      mesh.polygon_begin.push_back(static_cast<std::uint32_t>(mesh.polygon_nodes.size()));
+    }
+    mesh.repairs = repairs_;
+    return mesh;
+  }
+
+  std::vector<Vec<2>> xy_;
+  std::vector<int> level_;
+  std::vector<MeshEdge> edges_;
+  std::vector<char> alive_;
+  std::vector<char> used_;            ///< nodes with an edge after merging
+  std::vector<char> representative_;  ///< nodes not merged into another
+  std::vector<std::uint32_t> out_begin_, out_, pos_, face_, face_first_;
+  std::vector<char> bounded_;
+  Repairs repairs_;
+};
+
+}  // namespace
+
+bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
+  const bool ac = a == c, ad = a == d, bc = b == c, bd = b == d;
+  if ((ac && bd) || (ad && bc)) return true;
+  if (ac || ad || bc || bd) {
+    const Vec<2>& v = ac || ad ? a : b;
+    const Vec<2>& p = ac || ad ? b : a;
+    const Vec<2>& q = ac || bc ? d : c;
+    return orient(v, p, q) == 0 && same_direction(v, p, q);
+  }
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d);
+  const int o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
+         (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
+}
+
+PolygonMesh planar_subdivision(const MeshGraph& graph) {
+  return Subdivision(graph).run();
+}
+
+}  // namespace cdf
