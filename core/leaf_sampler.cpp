@@ -44,7 +44,30 @@ void LeafSampler<D>::sample(NodeId leaf) {
   std::fill(corner2_.begin(), corner2_.end(), inf);
   std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
   const PointSet<D>& points = field_.points();
+  // Only points nearer than q at some corner can be nearest anywhere in the box: the difference
+  // of squared distances is affine, so its minimum over the box is at a corner. The slack keeps
+  // every point rounding could misjudge.
+  const Box<D> box = field_.tree().box(node);
+  const Vec<D> centre = 0.5 * (box.lo + box.hi);
+  PointId q = candidates.front();
+  for (const PointId p : candidates)
+    if (dist2<D>(centre, points[p]) < dist2<D>(centre, points[q])) q = p;
+  std::array<Vec<D>, Dim<D>::children> corners;
+  std::array<double, Dim<D>::children> to_q;
+  for (int k = 0; k < Dim<D>::children; ++k) {
+    for (int i = 0; i < D; ++i) corners[k][i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
+    to_q[k] = dist2<D>(corners[k], points[q]) * (1 + 1e-12);
+  }
+  nearest_somewhere_.clear();
   for (const PointId p : candidates) {
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      if (dist2<D>(corners[k], points[p]) <= to_q[k]) {
+        nearest_somewhere_.push_back(p);
+        break;
+      }
+    }
+  }
+  for (const PointId p : nearest_somewhere_) {
     const Vec<D>& x = points[p];
     // The squared distances are sums over axes, so each axis is computed once per edge.
     for (int i = 0; i < D; ++i) {

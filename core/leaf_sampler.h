@@ -46,6 +46,7 @@ class LeafSampler {
   std::vector<double> corner2_;               ///< field at the (parts + 1)^D corners
   std::vector<std::uint32_t> corner_object_;  ///< object of a nearest point at each corner
   std::vector<double> sub_min2_;
+  std::vector<PointId> nearest_somewhere_;  ///< the candidates that are nearest in some part
 };
 
 extern template class LeafSampler<2>;

@@ -110,8 +110,11 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
   for (std::uint32_t n = 0; n < n_nodes; ++n) {
     const int k = graph.level_of[n];
     if (k == merged_level || k >= last || has_child[n]) continue;
-    const std::uint32_t m =
-        flood.nearest(graph.leaf_of[n], graph.xy[n], k + 1, level2(k), level2(k + 1));
+    const std::uint32_t leaf = graph.leaf_of[n];
+    std::uint32_t m = flood.nearest(leaf, graph.xy[n], k + 1, level2(k), level2(k + 1));
+    // A front that vanishes before the next level ends at the merged region it collapses into.
+    if (m == MeshGraph::none)
+      m = flood.nearest(leaf, graph.xy[n], merged_level, level2(k), level2(k + 1));
     if (m == MeshGraph::none) {
       ++result.vanishing;
     } else {

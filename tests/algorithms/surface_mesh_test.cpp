@@ -1,0 +1,190 @@
+#include "algorithms/surface_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "algorithms/cases.h"
+#include "core/errors.h"
+#include "core/random_points.h"
+#include "dim2/generators.h"
+#include "tests/dim2/mesh_oracle.h"
+
+namespace cdf {
+namespace {
+
+/// Distance from x to the nearest surface point, by brute force.
+double surface_distance(const PointSet<2>& points, const Vec<2>& x) {
+  double best = HUGE_VAL;
+  for (const Vec<2>& p : points.coords()) best = std::min(best, (p - x).squaredNorm());
+  return std::sqrt(best);
+}
+
+/// The properties every surface mesh must have, whatever its input.
+void expect_sound(const SurfaceMesh& r, double min_leaf) {
+  test::expect_valid_subdivision(r.mesh);
+  // A node of level k sits in a leaf holding d_k, at most min_leaf wide: within a diagonal.
+  const double diagonal = std::sqrt(2.0) * min_leaf;
+  std::size_t far = 0;
+  for (std::size_t n = 0; n < r.mesh.nodes.size(); ++n) {
+    const int k = r.mesh.levels[n];
+    if (k == merged_level) continue;
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, static_cast<int>(r.levels.size()));
+    if (std::abs(surface_distance(*r.points, r.mesh.nodes[n]) - r.levels[k]) > diagonal) ++far;
+  }
+  EXPECT_EQ(far, 0u) << "nodes farther than a leaf diagonal from their level";
+  // The correspondence kinds partition the correspondence edges.
+  const CorrespondenceKinds kinds = classify_correspondences(r.mesh);
+  std::size_t correspondences = 0;
+  for (const MeshEdge& e : r.mesh.edges) correspondences += e.kind == EdgeKind::correspondence;
+  EXPECT_EQ(kinds.one_to_one + kinds.shock + kinds.fan + kinds.to_merged, correspondences);
+  EXPECT_GT(r.mesh.polygon_count(), 0u);
+}
+
+class EveryCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryCase, IsAValidSubdivisionWithNodesOnTheirLevels) {
+  const SurfaceCase c = surface_case(GetParam());
+  const SurfaceMesh r = mesh_surface(c.surface, c.job);
+  expect_sound(r, c.job.min_leaf);
+  // Every level that fits in the root gets nodes.
+  std::vector<int> per_level(r.levels.size(), 0);
+  for (const int k : r.mesh.levels)
+    if (k >= 0) ++per_level[k];
+  EXPECT_GT(per_level[0], 0);
+  EXPECT_GT(per_level[1], 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, EveryCase,
+                         ::testing::Values("circle", "sine", "sine-coarse-subsampling",
+                                           "sine-fine-leaf", "sine-levels", "rectangle-diamond",
+                                           "donut", "branch", "naca0012", "viscous-line",
+                                           "viscous-sine"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(SurfaceMesh, ImageCasesHaveTheThesisSurfacePointCountsWithinAFifth) {
+  for (const auto& [name, thesis] : std::vector<std::pair<std::string, double>>{
+           {"rectangle-diamond", 1236}, {"donut", 1896}, {"branch", 1839}}) {
+    const SurfaceCase c = surface_case(name);
+    EXPECT_NEAR(double(c.surface.points.size()), thesis, 0.2 * thesis) << name;
+  }
+}
+
+TEST(SurfaceMesh, JitteredCasesWithShiftedLevelsStayValid) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const char* name : {"circle", "sine", "sine-levels", "viscous-line"}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      SurfaceCase c = surface_case(name);
+      const double jitter = 0.1 * c.job.min_leaf;
+      std::vector<Vec<2>> moved;
+      for (const Vec<2>& p : c.surface.points.coords())
+        moved.push_back(p + jitter * Vec<2>(unit(rng), unit(rng)));
+      c.surface.points = PointSet<2>(std::move(moved));
+      const double shift = 1 + 0.1 * unit(rng);
+      for (double& d : c.job.levels) d *= shift;
+      const SurfaceMesh r = mesh_surface(c.surface, c.job);
+      SCOPED_TRACE(std::string(name) + " trial " + std::to_string(trial));
+      expect_sound(r, c.job.min_leaf);
+    }
+  }
+}
+
+TEST(SurfaceMesh, RandomPointCloudsWithEveryMergeKindStayValid) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    Surface s{uniform_points<2>(60 + 40 * seed, seed), {}};
+    SurfaceJob job;
+    job.levels = {0, 0.02, 0.05, 0.1};
+    job.min_leaf = 0.02;
+    job.subsamples = 1 + int(seed % 4);
+    job.merge = {seed % 2 == 0, seed % 3 != 0};
+    job.collapse = seed == 5 ? 0.004 : 0;
+    const SurfaceMesh r = mesh_surface(s, job);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    expect_sound(r, job.min_leaf);
+  }
+}
+
+TEST(SurfaceMesh, ObjectsOfAPointCloudAreItsSurfaceComponents) {
+  // Two circles far apart, no object column: merging between needs the two objects.
+  const PointSet<2> left = circle_points(Vec<2>(0, 0), 1, 60);
+  const PointSet<2> right = circle_points(Vec<2>(5, 0), 1, 60);
+  std::vector<Vec<2>> pts(left.coords().begin(), left.coords().end());
+  pts.insert(pts.end(), right.coords().begin(), right.coords().end());
+  SurfaceJob job;
+  job.levels = {0, 0.5, 1, 2, 3};
+  job.min_leaf = 0.2;
+  job.merge.between = true;
+  const SurfaceMesh r = mesh_surface({PointSet<2>(pts), {}}, job);
+  EXPECT_EQ(r.points->object(PointId{0}), r.points->object(PointId{59}));
+  EXPECT_NE(r.points->object(PointId{0}), r.points->object(PointId{60}));
+  std::size_t merged = 0;
+  for (const int k : r.mesh.levels) merged += k == merged_level;
+  EXPECT_GT(merged, 0u) << "no merged nodes between the circles";
+  for (std::size_t n = 0; n < r.mesh.nodes.size(); ++n) {
+    if (r.mesh.levels[n] == merged_level) {
+      EXPECT_NEAR(r.mesh.nodes[n].x(), 2.5, 0.3);
+    }
+  }
+  expect_sound(r, job.min_leaf);
+}
+
+TEST(SurfaceMesh, InteriorMaximumOfACircleIsAtItsCentre) {
+  SurfaceJob job;
+  job.levels = {0, 0.3, 0.6, 1.2};
+  job.min_leaf = 0.1;
+  job.merge.interior = true;
+  const SurfaceMesh r = mesh_surface({circle_points(Vec<2>(4, 4), 1, 80), {}}, job);
+  std::size_t found = 0;
+  for (std::size_t n = 0; n < r.mesh.nodes.size(); ++n) {
+    if (r.mesh.levels[n] != merged_level) continue;
+    ++found;
+    EXPECT_LT((r.mesh.nodes[n] - Vec<2>(4, 4)).norm(), 0.2);
+  }
+  EXPECT_GT(found, 0u);
+}
+
+TEST(SurfaceMesh, SegmentsDefineTheSurfaceEdges) {
+  // A square from segments: its surface edges follow the boundary, none cuts a corner.
+  const SurfaceCase c = surface_case("naca0012");
+  const SurfaceMesh r = mesh_surface(c.surface, c.job);
+  std::size_t surface_edges = 0;
+  for (const MeshEdge& e : r.mesh.edges) {
+    if (e.kind != EdgeKind::surface) continue;
+    ++surface_edges;
+    EXPECT_EQ(r.mesh.levels[e.a], 0);
+    EXPECT_EQ(r.mesh.levels[e.b], 0);
+    // Consecutive surface nodes are a few leaves apart at most.
+    EXPECT_LT((r.mesh.nodes[e.a] - r.mesh.nodes[e.b]).norm(), 4 * c.job.min_leaf);
+  }
+  EXPECT_GT(surface_edges, 100u);
+}
+
+TEST(SurfaceMesh, BadInputIsRefused) {
+  SurfaceJob job;
+  job.levels = {0, 1, 2};
+  job.min_leaf = 0.1;
+  EXPECT_THROW(mesh_surface({}, job), InputError);
+  const Surface s{circle_points(Vec<2>(0, 0), 1, 20), {}};
+  job.levels = {0, 2, 1};
+  EXPECT_THROW(mesh_surface(s, job), InputError);
+  job.levels = {0, -1};
+  EXPECT_THROW(mesh_surface(s, job), InputError);
+  job.levels = {0, NAN};
+  EXPECT_THROW(mesh_surface(s, job), InputError);
+  job.levels = {0, 1};
+  job.min_leaf = 0;
+  EXPECT_THROW(mesh_surface(s, job), InputError);
+  job.min_leaf = 1e-6;
+  job.max_leaves = 1000;
+  EXPECT_THROW(mesh_surface(s, job), LimitError);
+}
+
+}  // namespace
+}  // namespace cdf
