@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(cmake g++ make libeigen3-dev libboost-program-options-dev libgtest-dev
+packages=(cmake g++ make libeigen3-dev libpng-dev libboost-program-options-dev libgtest-dev
           libbenchmark-dev libopenvdb-dev python3 python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do

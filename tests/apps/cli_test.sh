@@ -23,10 +23,25 @@ bad() {
   if [ "$(wc -l < "$work/stderr")" -ne 1 ]; then fail "$name: stderr is not one line: $(cat "$work/stderr")"; return; fi
   if ! grep -q -- "$pattern" "$work/stderr"; then fail "$name: '$(cat "$work/stderr")' lacks '$pattern'"; return; fi
   if [ -e "$work/out.csv" ] || ls "$work" | grep -q 'tmp~'; then fail "$name: partial output left"; return; fi
+  if [ -d "$work/sdir" ] && [ -n "$(ls -A "$work/sdir")" ]; then fail "$name: partial mesh left"; return; fi
   pass
 }
 
+# A grey PNG from rows of 0..255 values, written with the standard library only.
+png() {
+  /usr/bin/python3 - "$@" <<'PY'
+import struct, sys, zlib
+path, w, h, rows = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+pixels = [int(v) for v in rows.split(",")]
+raw = b"".join(b"\0" + bytes(pixels[r * w:(r + 1) * w]) for r in range(h))
+chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
+open(path, "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0))
+                       + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+PY
+}
+
 field() { echo field --out-leaves "$work/out.csv" "$@"; }
+surface() { echo surface --out "$work/sdir" "$@"; }
 
 # Success paths.
 if "$cdfmesh" field --points "$work/p2.txt" --min-leaf 0.05 --out-leaves "$work/a.csv" \
@@ -96,6 +111,50 @@ bad "query coordinates" "--at: expected 2 coordinates" query --points "$work/p2.
 bad "unknown case" "no case named" case nosuch --out "$work/nosuch"
 bad "unknown command" "unknown command" frobnicate
 [ -e "$work/x.svg" ] && fail "3D svg left a file" || pass
+
+# Surface-oriented meshing: every output file from points, segments and an image.
+mesh_files="nodes.csv edges.csv polygons.csv mesh.vtu mesh.msh figure.svg stats.json"
+check_mesh() {
+  local name=$1 dir=$2
+  for f in $mesh_files; do [ -s "$dir/$f" ] || { fail "$name: no $f"; return; }; done
+  head -1 "$dir/nodes.csv" | grep -qx 'x,y,level' || { fail "$name: nodes header"; return; }
+  head -1 "$dir/edges.csv" | grep -qx 'i,j' || { fail "$name: edges header"; return; }
+  head -1 "$dir/polygons.csv" | grep -qx 'n,nodes' || { fail "$name: polygons header"; return; }
+  head -2 "$dir/mesh.msh" | tail -1 | grep -qx '4.1 0 8' || { fail "$name: msh version"; return; }
+  /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['polygons'] > 0" \
+    "$dir/stats.json" || { fail "$name: stats.json"; return; }
+  pass
+}
+/usr/bin/python3 -c "
+import math
+print('x,y')
+for k in range(40): print(math.cos(k * math.pi / 20), math.sin(k * math.pi / 20))" > "$work/circle.txt"
+"$cdfmesh" surface --points "$work/circle.txt" --levels 0.3,0.6,1 --min-leaf 0.1 \
+  --merge interior --window -1,-1,1,1 --out "$work/m1" > /dev/null && check_mesh "surface from points" "$work/m1" || fail "surface from points"
+printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n' > "$work/square.poly"
+"$cdfmesh" surface --poly "$work/square.poly" --per-segment 20 --levels geom:0.05,1.2,5 \
+  --min-leaf 0.05 --out "$work/m2" > /dev/null && check_mesh "surface from segments" "$work/m2" || fail "surface from segments"
+png "$work/blob.png" 6 5 255,255,255,255,255,255,255,0,0,0,255,255,255,0,0,0,0,255,255,255,0,0,255,255,255,255,255,255,255,255
+"$cdfmesh" surface --image "$work/blob.png" --levels 1,2,3 --min-leaf 1 --merge interior,between \
+  --out "$work/m3" > /dev/null && check_mesh "surface from an image" "$work/m3" || fail "surface from an image"
+"$cdfmesh" case circle --out "$work/c1" > /dev/null && check_mesh "case circle" "$work/c1" || fail "case circle"
+"$cdfmesh" case --list | grep -q '^rectangle-diamond' && pass || fail "case list has the image cases"
+png "$work/white.png" 3 2 255,255,255,255,255,255
+printf 'not a png' > "$work/text.png"
+printf '2 2 0 0\n1 0 0\n2 1 0\n1 0\n1 1 3\n0\n' > "$work/missing.poly"
+bad "white image" "no object pixels" $(surface --image "$work/white.png" --levels 1 --min-leaf 1)
+bad "not a png" "not a PNG file" $(surface --image "$work/text.png" --levels 1 --min-leaf 1)
+bad "missing png" "cannot open" $(surface --image "$work/none.png" --levels 1 --min-leaf 1)
+bad "segment to a missing vertex" "missing.poly:5" $(surface --poly "$work/missing.poly" --levels 1 --min-leaf 0.1)
+bad "surface unsorted levels" "levels must be increasing" $(surface --points "$work/circle.txt" --levels 1,0.5 --min-leaf 0.1)
+bad "surface negative level" "is negative" $(surface --points "$work/circle.txt" --levels -1 --min-leaf 0.1)
+bad "surface two inputs" "exactly one of" $(surface --points "$work/circle.txt" --poly "$work/square.poly" --levels 1 --min-leaf 0.1)
+bad "surface bad merge" "--merge: expected" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --merge sideways)
+bad "surface bad window" "--window: needs" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --window 1,1,0,0)
+bad "surface threshold range" "--threshold: must be a whole number" $(surface --image "$work/blob.png" --levels 1 --min-leaf 1 --threshold 300)
+bad "surface leaf limit" "more than 100 leaves" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.001 --max-leaves 100)
+bad "surface nan point" "not a finite number" $(printf 'x,y\n0,nan\n' > "$work/nan.txt"; surface --points "$work/nan.txt" --levels 1 --min-leaf 0.1)
+bad "surface negative collapse" "--collapse: must not be negative" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --collapse -1)
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,5 +1,5 @@
-"""Reads the field VTUs the CLI writes with VTK's own XML reader (what ParaView uses) and checks
-the cell count, the cell types and the cell data against the leaves CSV of the same run.
+"""Reads the field and mesh VTUs the CLI writes with VTK's own XML reader (what ParaView uses)
+and checks cells, types and data against the CSV files of the same run.
 Usage: vtu_check.py PATH/TO/cdfmesh"""
 import csv
 import subprocess
@@ -32,6 +32,30 @@ def check(cdfmesh, work, dim, points, extra):
         assert bounds[0] == float(row["x0"]) and bounds[2] == float(row["y0"])
 
 
+def check_mesh(cdfmesh, work):
+    out = work / "mesh"
+    subprocess.run([cdfmesh, "case", "sine", "--out", str(out)], check=True,
+                   stdout=subprocess.DEVNULL)
+    nodes = list(csv.DictReader((out / "nodes.csv").open()))
+    polygons = list(csv.DictReader((out / "polygons.csv").open()))
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(out / "mesh.vtu"))
+    reader.Update()
+    grid = reader.GetOutput()
+    assert grid.GetNumberOfPoints() == len(nodes), (grid.GetNumberOfPoints(), len(nodes))
+    assert grid.GetNumberOfCells() == len(polygons), (grid.GetNumberOfCells(), len(polygons))
+    level, wall = grid.GetPointData().GetArray("level"), grid.GetPointData().GetArray("wall_distance")
+    assert level is not None and wall is not None
+    for k, row in enumerate(nodes):
+        assert level.GetValue(k) == int(row["level"])
+        assert grid.GetPoint(k)[0] == float(row["x"])
+    for k, row in enumerate(polygons):
+        cell = grid.GetCell(k)
+        assert grid.GetCellType(k) == vtk.VTK_POLYGON
+        ids = [cell.GetPointId(i) for i in range(cell.GetNumberOfPoints())]
+        assert ids == [int(v) for v in row["nodes"].split()], k
+
+
 def main():
     cdfmesh = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
@@ -41,7 +65,8 @@ def main():
         p3.write_text("".join(f"{0.1 * k} {0.07 * k * k % 1} {0.13 * k % 1}\n" for k in range(20)))
         check(cdfmesh, work, 2, p2, ["--min-leaf", "0.02"])
         check(cdfmesh, work, 3, p3, ["--min-leaf", "0.1", "--levels", "0.2"])
-    print("2 passed, 0 failed")
+        check_mesh(cdfmesh, work)
+    print("3 passed, 0 failed")
 
 
 main()
