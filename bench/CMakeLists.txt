@@ -14,3 +14,7 @@ add_executable(cdf_distance_bench core/distance_bench.cpp)
 target_link_libraries(cdf_distance_bench PRIVATE cdf::core cdf::dim2 cdf::dim3 cdf_openvdb_baseline
                       benchmark::benchmark cdf_warnings)
 target_include_directories(cdf_distance_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(cdf_surface_bench algorithms/surface_bench.cpp)
+target_link_libraries(cdf_surface_bench PRIVATE cdf::algorithms benchmark::benchmark cdf_warnings)
+target_include_directories(cdf_surface_bench PRIVATE ${PROJECT_SOURCE_DIR})

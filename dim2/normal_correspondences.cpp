@@ -7,31 +7,22 @@
 namespace cdf {
 namespace {
 
-bool share_one(std::span<const PointId> a, std::span<const PointId> b) {
-  auto i = a.begin(), j = b.begin();
-  while (i != a.end() && j != b.end()) {
-    if (*i == *j) return true;
-    if (*i < *j) {
-      ++i;
-    } else {
-      ++j;
-    }
-  }
-  return false;
-}
-
 /// The flood fill of thesis Fig. 3.9, with a visit stamp per leaf so no search clears anything.
 class FloodFill {
  public:
   FloodFill(const ContourSetting& s, const MeshGraph& graph)
-      : s_(s), graph_(graph), stamp_(s.adjacency.size(), 0) {}
+      : s_(s), graph_(graph), stamp_(s.adjacency.size(), 0), mine_(s.field.points().size(), 0) {}
 
   /// The node of `target` nearest x (lowest number among ties) in the leaves reachable from
   /// `start`, or MeshGraph::none. Leaves are visited nearest box first, and the search stops once
   /// no box left to visit is nearer than the best node: none of them can hold a nearer one.
   std::uint32_t nearest(std::uint32_t start, const Vec<2>& x, int target, double lo2, double hi2) {
     ++visit_;
-    const auto mine = s_.field.candidates(s_.adjacency.leaf(start));
+    for (const PointId p : s_.field.candidates(s_.adjacency.leaf(start))) mine_[index(p)] = visit_;
+    const auto shares = [&](std::span<const PointId> theirs) {
+      return std::any_of(theirs.begin(), theirs.end(),
+                         [&](PointId p) { return mine_[index(p)] == visit_; });
+    };
     const Tree<2>& tree = s_.field.tree();
     heap_.clear();
     heap_.push_back({0.0, start});
@@ -55,7 +46,7 @@ class FloodFill {
         stamp_[nb.leaf] = visit_;
         const NodeId id = s_.adjacency.leaf(nb.leaf);
         if (s_.field.dmin2(id) <= hi2 && lo2 <= s_.field.dmax2(id) &&
-            share_one(mine, s_.field.candidates(id))) {
+            shares(s_.field.candidates(id))) {
           heap_.push_back({min_dist2<2>(x, tree.box(id)), nb.leaf});
           std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
         }
@@ -67,7 +58,8 @@ class FloodFill {
  private:
   const ContourSetting& s_;
   const MeshGraph& graph_;
-  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint32_t> stamp_;  ///< leaves seen in the current search
+  std::vector<std::uint32_t> mine_;   ///< the start leaf's candidates in the current search
   std::uint32_t visit_ = 0;
   std::vector<std::pair<double, std::uint32_t>> heap_;  ///< (box distance^2 to x, leaf)
 };
