@@ -75,8 +75,9 @@ SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job) {
     const Field<2> first =
         refine_root_down(*points, root, options, SurfacePredicate(levels, nullptr));
     const LeafAdjacency<2> adjacency(first.tree());
+    const NearestCandidates<2> nearest(first, adjacency);
     MeshGraph graph;
-    contour_surface({first, adjacency, levels, job.subsamples}, surface, graph);
+    contour_surface({first, adjacency, nearest, levels, job.subsamples}, surface, graph);
     std::vector<Vec<2>> coords(points->coords().begin(), points->coords().end());
     points = std::make_unique<PointSet<2>>(std::move(coords),
                                            surface_components(first, adjacency, graph));
@@ -85,8 +86,9 @@ SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job) {
   Field<2> field = refine_root_down(*points, root, options,
                                     SurfacePredicate(levels, between ? points.get() : nullptr));
   const LeafAdjacency<2> adjacency(field.tree());
+  const NearestCandidates<2> nearest(field, adjacency);
   seconds.emplace_back("refine", clock.lap());
-  const ContourSetting setting{field, adjacency, levels, job.subsamples};
+  const ContourSetting setting{field, adjacency, nearest, levels, job.subsamples};
   MeshGraph graph;
   contour_surface(setting, surface, graph);
   contour_offsets(setting, graph);

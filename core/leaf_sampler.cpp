@@ -18,10 +18,17 @@ LeafSampler<D>::LeafSampler(const Field<D>& field, int parts) : field_(field), p
   corner2_.resize(corners);
   corner_object_.resize(corners);
   sub_min2_.resize(subs);
+  for (int k = 0; k < corners; ++k) {
+    std::array<int, D> at;
+    for (int i = 0, r = k; i < D; ++i, r /= parts + 1) at[i] = r % (parts + 1);
+    corner_at_.push_back(at);
+  }
+  for (int s = 0; s < subs; ++s) sub_at_.push_back(sub_index(s));
 }
 
 template <int D>
 std::array<int, D> LeafSampler<D>::sub_index(int s) const {
+  if (static_cast<std::size_t>(s) < sub_at_.size()) return sub_at_[s];
   std::array<int, D> at;
   for (int i = 0; i < D; ++i, s /= parts_) at[i] = s % parts_;
   return at;
@@ -35,8 +42,7 @@ int LeafSampler<D>::corner(const std::array<int, D>& c) const {
 }
 
 template <int D>
-void LeafSampler<D>::sample(NodeId leaf) {
-  const auto candidates = field_.candidates(leaf);
+void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
   assert(!candidates.empty());
   const Node<D>& node = field_.tree().node(leaf);
   for (int i = 0; i < D; ++i) field_.tree().sub_edges(node, i, parts_, edges_[i].data());
@@ -44,30 +50,7 @@ void LeafSampler<D>::sample(NodeId leaf) {
   std::fill(corner2_.begin(), corner2_.end(), inf);
   std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
   const PointSet<D>& points = field_.points();
-  // Only points nearer than q at some corner can be nearest anywhere in the box: the difference
-  // of squared distances is affine, so its minimum over the box is at a corner. The slack keeps
-  // every point rounding could misjudge.
-  const Box<D> box = field_.tree().box(node);
-  const Vec<D> centre = 0.5 * (box.lo + box.hi);
-  PointId q = candidates.front();
-  for (const PointId p : candidates)
-    if (dist2<D>(centre, points[p]) < dist2<D>(centre, points[q])) q = p;
-  std::array<Vec<D>, Dim<D>::children> corners;
-  std::array<double, Dim<D>::children> to_q;
-  for (int k = 0; k < Dim<D>::children; ++k) {
-    for (int i = 0; i < D; ++i) corners[k][i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
-    to_q[k] = dist2<D>(corners[k], points[q]) * (1 + 1e-12);
-  }
-  nearest_somewhere_.clear();
   for (const PointId p : candidates) {
-    for (int k = 0; k < Dim<D>::children; ++k) {
-      if (dist2<D>(corners[k], points[p]) <= to_q[k]) {
-        nearest_somewhere_.push_back(p);
-        break;
-      }
-    }
-  }
-  for (const PointId p : nearest_somewhere_) {
     const Vec<D>& x = points[p];
     // The squared distances are sums over axes, so each axis is computed once per edge.
     for (int i = 0; i < D; ++i) {
@@ -81,7 +64,7 @@ void LeafSampler<D>::sample(NodeId leaf) {
     const std::uint32_t object = points.object(p);
     for (int k = 0; k < static_cast<int>(corner2_.size()); ++k) {
       double d2 = 0;
-      for (int i = 0, r = k; i < D; ++i, r /= parts_ + 1) d2 += corner_axis_[i][r % (parts_ + 1)];
+      for (int i = 0; i < D; ++i) d2 += corner_axis_[i][corner_at_[k][i]];
       if (d2 < corner2_[k]) {
         corner2_[k] = d2;
         corner_object_[k] = object;
@@ -89,7 +72,7 @@ void LeafSampler<D>::sample(NodeId leaf) {
     }
     for (int s = 0; s < sub_count(); ++s) {
       double d2 = 0;
-      for (int i = 0, r = s; i < D; ++i, r /= parts_) d2 += sub_axis_[i][r % parts_];
+      for (int i = 0; i < D; ++i) d2 += sub_axis_[i][sub_at_[s][i]];
       sub_min2_[s] = std::min(sub_min2_[s], d2);
     }
   }

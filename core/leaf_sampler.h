@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/field.h"
@@ -19,9 +20,10 @@ class LeafSampler {
   /// @pre 1 <= parts <= CellEvaluator<D>::max_subsamples
   LeafSampler(const Field<D>& field, int parts);
 
-  /// Evaluates the sub-boxes of `leaf` from its candidates.
-  /// @pre field.tree().is_leaf(leaf) and the leaf has candidates
-  void sample(NodeId leaf);
+  /// Evaluates the sub-boxes of `leaf` from `candidates`: its own, or any subset holding every
+  /// point nearest somewhere in it (see NearestCandidates).
+  /// @pre field.tree().is_leaf(leaf) and candidates is not empty
+  void sample(NodeId leaf, std::span<const PointId> candidates);
 
   int parts() const { return parts_; }
   int sub_count() const { return static_cast<int>(sub_min2_.size()); }
@@ -46,7 +48,8 @@ class LeafSampler {
   std::vector<double> corner2_;               ///< field at the (parts + 1)^D corners
   std::vector<std::uint32_t> corner_object_;  ///< object of a nearest point at each corner
   std::vector<double> sub_min2_;
-  std::vector<PointId> nearest_somewhere_;  ///< the candidates that are nearest in some part
+  std::vector<std::array<int, D>> corner_at_;  ///< position of every corner along each axis
+  std::vector<std::array<int, D>> sub_at_;     ///< position of every sub-box along each axis
 };
 
 extern template class LeafSampler<2>;

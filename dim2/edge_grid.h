@@ -29,7 +29,7 @@ class EdgeGrid {
     visit_cells(a, b, [&](std::vector<std::uint32_t>& l) { l.push_back(id); });
   }
 
-  /// Calls fn(id) once for every segment inserted into a cell the box of [a, b] meets.
+  /// Calls fn(id) once for every segment inserted into a cell the segment [a, b] passes through.
   template <class Fn>
   void for_each_near(const Vec<2>& a, const Vec<2>& b, Fn&& fn) {
     ++visit_;
@@ -48,12 +48,26 @@ class EdgeGrid {
     const int c = static_cast<int>((x - lo_[axis]) * inverse_);
     return std::clamp(c, 0, cells_[axis] - 1);
   }
+  /// Visits the cells the segment passes through: column by column, the rows its y-range
+  /// within the column covers, padded so that rounding cannot lose a cell two segments share.
   template <class Fn>
   void visit_cells(const Vec<2>& a, const Vec<2>& b, Fn&& fn) {
-    const int x0 = cell_of(std::min(a.x(), b.x()), 0), x1 = cell_of(std::max(a.x(), b.x()), 0);
-    const int y0 = cell_of(std::min(a.y(), b.y()), 1), y1 = cell_of(std::max(a.y(), b.y()), 1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) fn(lists_[std::size_t(y) * cells_[0] + x]);
+    const Vec<2>& p = a.x() <= b.x() ? a : b;
+    const Vec<2>& q = a.x() <= b.x() ? b : a;
+    const int x0 = cell_of(p.x(), 0), x1 = cell_of(q.x(), 0);
+    const double dx = q.x() - p.x(), slope = dx > 0 ? (q.y() - p.y()) / dx : 0;
+    const double pad = 1e-9 / inverse_;
+    for (int x = x0; x <= x1; ++x) {
+      double ya = p.y(), yb = q.y();
+      if (x0 != x1) {
+        const double left = std::max(p.x(), lo_.x() + x / inverse_);
+        const double right = std::min(q.x(), lo_.x() + (x + 1) / inverse_);
+        ya = p.y() + slope * (left - p.x());
+        yb = p.y() + slope * (right - p.x());
+      }
+      const int y0 = cell_of(std::min(ya, yb) - pad, 1), y1 = cell_of(std::max(ya, yb) + pad, 1);
+      for (int y = y0; y <= y1; ++y) fn(lists_[std::size_t(y) * cells_[0] + x]);
+    }
   }
 
   Vec<2> lo_;

@@ -23,9 +23,9 @@ void contour_merged(const ContourSetting& s, MergeKinds kinds, MeshGraph& graph)
                                       });
     const bool several_objects =
         kinds.between &&
-        candidates_differ(s.field.candidates(id), [&](PointId p) { return points.object(p); });
+        candidates_differ(s.nearest.of(leaf), [&](PointId p) { return points.object(p); });
     if (!maximum && !several_objects) continue;
-    sampler.sample(id);
+    sampler.sample(id, s.nearest.of(leaf));
     int best = -1;
     for (int sub = 0; sub < sampler.sub_count(); ++sub) {
       if (!maximum && !sampler.objects_differ(sub)) continue;

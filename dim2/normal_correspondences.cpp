@@ -18,7 +18,7 @@ class FloodFill {
   /// no box left to visit is nearer than the best node: none of them can hold a nearer one.
   std::uint32_t nearest(std::uint32_t start, const Vec<2>& x, int target, double lo2, double hi2) {
     ++visit_;
-    for (const PointId p : s_.field.candidates(s_.adjacency.leaf(start))) mine_[index(p)] = visit_;
+    for (const PointId p : s_.nearest.of(start)) mine_[index(p)] = visit_;
     const auto shares = [&](std::span<const PointId> theirs) {
       return std::any_of(theirs.begin(), theirs.end(),
                          [&](PointId p) { return mine_[index(p)] == visit_; });
@@ -46,7 +46,7 @@ class FloodFill {
         stamp_[nb.leaf] = visit_;
         const NodeId id = s_.adjacency.leaf(nb.leaf);
         if (s_.field.dmin2(id) <= hi2 && lo2 <= s_.field.dmax2(id) &&
-            shares(s_.field.candidates(id))) {
+            shares(s_.nearest.of(nb.leaf))) {
           heap_.push_back({min_dist2<2>(x, tree.box(id)), nb.leaf});
           std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
         }
@@ -83,8 +83,7 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
     double hi2 = below >= 0 ? level2(k) : 0;
     if (k == merged_level) {
       hi2 = std::numeric_limits<double>::infinity();
-      for (const PointId p : s.field.candidates(s.adjacency.leaf(leaf)))
-        hi2 = std::min(hi2, dist2<2>(x, points[p]));
+      for (const PointId p : s.nearest.of(leaf)) hi2 = std::min(hi2, dist2<2>(x, points[p]));
       below = 0;
       while (below < last && level2(below + 1) < hi2) ++below;
     }

@@ -16,7 +16,8 @@ struct CorrespondenceSearch {
 
 /// Joins every node of level k >= 1 to the nearest node of level k - 1 (thesis 4.1 step 6), found
 /// by the flood fill of thesis 3.5.1: from the node's leaf through all-neighbours sharing one of
-/// its candidates whose bounds meet the band between the two levels. A node of level k that no
+/// its correspondences (the narrowed candidates of NearestCandidates) whose bounds meet the band
+/// between the two levels. A node of level k that no
 /// node above chose is joined forward to its nearest node of level k + 1 by the same search (a
 /// 2-1 shock there), or else to the nearest merged node before the next level; finding neither
 /// is a vanishing front. A merged node is joined backward, to the

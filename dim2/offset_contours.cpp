@@ -80,7 +80,7 @@ void contour_offsets(const ContourSetting& s, MeshGraph& graph) {
     const double lo = s.field.dmin2(id), hi = s.field.dmax2(id);
     auto k = std::lower_bound(levels2.begin() + 1, levels2.end(), lo);
     if (k == levels2.end() || *k > hi) continue;
-    sampler.sample(id);
+    sampler.sample(id, s.nearest.of(leaf));
     for (; k != levels2.end() && *k <= hi; ++k) {
       Vec<2> sum = Vec<2>::Zero();
       int holding = 0;

@@ -8,6 +8,7 @@
 
 #include "core/field.h"
 #include "core/leaf_adjacency.h"
+#include "core/nearest_candidates.h"
 #include "dim2/mesh_graph.h"
 #include "dim2/surface.h"
 
@@ -16,8 +17,9 @@ namespace cdf {
 struct ContourSetting {
   const Field<2>& field;
   const LeafAdjacency<2>& adjacency;
-  std::span<const double> levels;  ///< distances, ascending, levels[0] = 0 the surface
-  int subsamples;                  ///< sub-boxes per axis
+  const NearestCandidates<2>& nearest;  ///< the correspondences the flood fills follow
+  std::span<const double> levels;       ///< distances, ascending, levels[0] = 0 the surface
+  int subsamples;                       ///< sub-boxes per axis
 };
 
 /// Level-0 nodes, one per leaf holding surface points (each point counted in the leaf `locate`

@@ -449,6 +449,12 @@ class Subdivision {
 }  // namespace
 
 bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
+  // Disjoint boxes decide most pairs without a predicate.
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
+      std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
+      std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
   const bool ac = a == c, ad = a == d, bc = b == c, bd = b == d;
   if ((ac && bd) || (ad && bc)) return true;
   if (ac || ad || bc || bd) {

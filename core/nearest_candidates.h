@@ -1,0 +1,45 @@
+/// @file
+/// Every leaf's candidates narrowed to those that can be nearest somewhere in it by a test the
+/// stored lists skip: a point farther than q at every corner of the box is farther than q
+/// everywhere in it (the difference of squared distances is affine in x), so it is never
+/// nearest there. With q the point nearest the centre this leaves a few points per leaf where
+/// the lists hold dozens far from the surface; every point nearest somewhere is kept.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/field.h"
+#include "core/leaf_adjacency.h"
+
+namespace cdf {
+
+template <int D>
+class NearestCandidates {
+ public:
+  /// For every leaf of the adjacency, in its dense numbering.
+  NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency);
+
+  /// Ascending point indices of dense leaf `leaf`.
+  std::span<const PointId> of(std::uint32_t leaf) const {
+    return {pool_.data() + begin_[leaf], begin_[leaf + 1] - begin_[leaf]};
+  }
+
+ private:
+  std::vector<std::uint32_t> begin_;
+  std::vector<PointId> pool_;
+};
+
+/// Appends to `out` the candidates of `leaf` that are nearer than q at some corner of its box, q
+/// being a candidate nearest its centre; a relative slack of 1e-12 keeps every point rounding
+/// could misjudge.
+template <int D>
+void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>& out);
+
+extern template class NearestCandidates<2>;
+extern template class NearestCandidates<3>;
+extern template void narrow_candidates(const Field<2>&, NodeId, std::vector<PointId>&);
+extern template void narrow_candidates(const Field<3>&, NodeId, std::vector<PointId>&);
+
+}  // namespace cdf
