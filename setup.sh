@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # One-step set-up on a fresh Debian 12 machine, as root:
-#   bash setup.sh demo   installs what is missing, builds, runs the built-in default case
+#   bash setup.sh demo   installs what is missing, builds, meshes the built-in default case
 #   bash setup.sh test   installs what is missing, builds, runs the test suite, then builds and
 #                        runs it again under AddressSanitizer and UndefinedBehaviorSanitizer
 set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake g++ make libeigen3-dev libpng-dev libboost-program-options-dev libgtest-dev
-          libbenchmark-dev libopenvdb-dev python3 python3-vtk9)
+          libbenchmark-dev libopenvdb-dev python3 python3-vtk9 gmsh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
@@ -23,7 +23,7 @@ case "${1:-}" in
   demo)
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
     cmake --build build -j "$jobs"
-    build/apps/cdfmesh case field-circle --out demo
+    build/apps/cdfmesh case circle --out demo
     ;;
   test)
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null

@@ -17,6 +17,13 @@ find_program(CDF_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQU
 add_test(NAME vtu_reads_back_in_vtk
          COMMAND ${CDF_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/vtu_check.py $<TARGET_FILE:cdfmesh>)
 
+# Gmsh reads mesh.msh and checks its coherence headless (Debian's gmsh package).
+find_program(CDF_GMSH gmsh)
+if(CDF_GMSH)
+  add_test(NAME gmsh_checks_mesh
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/gmsh_check.sh $<TARGET_FILE:cdfmesh> ${CDF_GMSH})
+endif()
+
 # The installed package is only meaningful for an uninstrumented build.
 if(NOT CDF_SANITIZE)
   add_test(NAME install_consumer
