@@ -34,7 +34,7 @@ GrayImage draw(int width, int height, const std::function<bool(double, double)>&
 }
 
 /// Within `radius` of the segment [a, b].
-bool in_capsule(double x, double y, Vec<2> a, Vec<2> b, double radius) {
+bool in_capsule(double x, double y, const Vec<2>& a, const Vec<2>& b, double radius) {
   const Vec<2> p(x, y), ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (p - (a + t * ab)).squaredNorm() <= radius * radius;
@@ -42,7 +42,8 @@ bool in_capsule(double x, double y, Vec<2> a, Vec<2> b, double radius) {
 
 SurfaceCase image_case(std::string name, std::string description, GrayImage image,
                        std::optional<Box<2>> window) {
-  SurfaceCase c{std::move(name), std::move(description), {}, {}, window, std::move(image)};
+  SurfaceCase c{std::move(name),   std::move(description), {}, {},
+                std::move(window), std::move(image)};
   c.surface = image_surface(*c.image, {}, c.name);
   // Thesis 5.1.3: 100 levels every 5 pixels, leaves of 5 pixels, both kinds of merged region.
   for (int k = 1; k <= 100; ++k) c.job.levels.push_back(5.0 * k);
@@ -158,6 +159,8 @@ SurfaceCase naca0012() {
                 {}};
   c.job.levels = parse_levels("geom:0.005,1.1,20");
   c.job.min_leaf = 0.005;
+  // A root of 512 leaves of .005 about the chord, so the leaves are .005 as the thesis says.
+  c.job.root = Cube<2>{Vec<2>(0.5 - 1.28, -1.28), 2.56};
   return c;
 }
 

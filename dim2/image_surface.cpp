@@ -112,13 +112,14 @@ Surface image_surface(const GrayImage& image, const ImageSurfaceOptions& options
           const auto [pc, pr] = stack.back();
           stack.pop_back();
           body.emplace_back(pc + 0.5, h - pr - 0.5);
-          for (int ddr = -1; ddr <= 1; ++ddr)
+          for (int ddr = -1; ddr <= 1; ++ddr) {
             for (int ddc = -1; ddc <= 1; ++ddc) {
               const int nc = pc + ddc, nr = pr + ddr;
               if (!object(nc, nr) || component[std::size_t(nr) * w + nc] != UINT32_MAX) continue;
               component[std::size_t(nr) * w + nc] = id;
               stack.push_back({nc, nr});
             }
+          }
         }
         chains.add_body(body, id);
       }

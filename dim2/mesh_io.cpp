@@ -76,9 +76,9 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
                          std::vector<std::array<std::uint32_t, 3>>& out) {
   std::vector<std::uint32_t> ring(mesh.polygon_nodes.begin() + mesh.polygon_begin[polygon],
                                   mesh.polygon_nodes.begin() + mesh.polygon_begin[polygon + 1]);
+  if (ring.size() < 3) return;
   const auto at = [&](std::size_t i) -> const Vec<2>& { return mesh.nodes[ring[i]]; };
-  while (ring.size() > 3) {
-    const std::size_t n = ring.size();
+  for (std::size_t n = ring.size(); n > 3; n = ring.size()) {
     std::size_t ear = n;
     for (std::size_t i = 0; i < n && ear == n; ++i) {
       const std::size_t u = (i + n - 1) % n, w = (i + 1) % n;

@@ -48,11 +48,12 @@ void connect_eight(const LeafAdjacency<2>& adjacency, int level, EdgeKind kind, 
     const std::uint32_t na = graph.node_at(a, level);
     if (na == MeshGraph::none) continue;
     face_linked.clear();
-    for (const auto& n : adjacency.neighbours_of(a))
+    for (const auto& n : adjacency.neighbours_of(a)) {
       if (n.contact == Contact::face && graph.node_at(n.leaf, level) != MeshGraph::none) {
         face_linked.push_back(n.leaf);
         if (a < n.leaf) graph.add_edge(na, graph.node_at(n.leaf, level), kind);
       }
+    }
     for (const auto& n : adjacency.neighbours_of(a)) {
       if (n.contact != Contact::corner || n.leaf < a) continue;
       const std::uint32_t nc = graph.node_at(n.leaf, level);
@@ -84,7 +85,7 @@ void contour_offsets(const ContourSetting& s, MeshGraph& graph) {
     for (; k != levels2.end() && *k <= hi; ++k) {
       Vec<2> sum = Vec<2>::Zero();
       int holding = 0;
-      std::array<std::uint8_t, 4 * CellEvaluator<2>::max_subsamples> flags{};
+      std::array<std::uint8_t, std::size_t{4} * CellEvaluator<2>::max_subsamples> flags{};
       for (int sub = 0; sub < sampler.sub_count(); ++sub) {
         if (!sampler.crosses(sub, *k)) continue;
         sum += sampler.sub_midpoint(sub);
@@ -98,7 +99,7 @@ void contour_offsets(const ContourSetting& s, MeshGraph& graph) {
       }
       if (holding == 0) continue;
       graph.add_node(sum / holding, static_cast<int>(k - levels2.begin()), leaf);
-      sides.insert(sides.end(), flags.begin(), flags.begin() + 4 * parts);
+      sides.insert(sides.end(), flags.begin(), flags.begin() + std::ptrdiff_t{4} * parts);
     }
   }
   const auto side_flags = [&](std::uint32_t node, int side) {
@@ -107,21 +108,24 @@ void contour_offsets(const ContourSetting& s, MeshGraph& graph) {
   for (std::uint32_t na = first; na < graph.size(); ++na) {
     const std::uint32_t a = graph.leaf_of[na];
     const int level = graph.level_of[na];
-    const Node<2>& A = tree.node(s.adjacency.leaf(a));
+    const Node<2>& node_a = tree.node(s.adjacency.leaf(a));
     for (const auto& n : s.adjacency.neighbours_of(a)) {
       if (n.contact != Contact::face || n.leaf < a) continue;
       const std::uint32_t nb = graph.node_at(n.leaf, level);
       if (nb == MeshGraph::none) continue;
-      const Node<2>& B = tree.node(s.adjacency.leaf(n.leaf));
-      const std::uint64_t ca = Tree<2>::cells(A.level), cb = Tree<2>::cells(B.level);
-      const int axis = (A.anchor[0] + ca == B.anchor[0] || B.anchor[0] + cb == A.anchor[0]) ? 0 : 1;
-      const bool a_below = A.anchor[axis] + ca == B.anchor[axis];
+      const Node<2>& node_b = tree.node(s.adjacency.leaf(n.leaf));
+      const std::uint64_t ca = Tree<2>::cells(node_a.level), cb = Tree<2>::cells(node_b.level);
+      const int axis =
+          (node_a.anchor[0] + ca == node_b.anchor[0] || node_b.anchor[0] + cb == node_a.anchor[0])
+              ? 0
+              : 1;
+      const bool a_below = node_a.anchor[axis] + ca == node_b.anchor[axis];
       const std::uint8_t* fa = side_flags(na, 2 * axis + (a_below ? 1 : 0));
       const std::uint8_t* fb = side_flags(nb, 2 * axis + (a_below ? 0 : 1));
       // Positions along the shared face in units of a finest cell / parts: exact integers.
       const int other = 1 - axis;
-      const std::uint64_t a0 = std::uint64_t{A.anchor[other]} * parts;
-      const std::uint64_t b0 = std::uint64_t{B.anchor[other]} * parts;
+      const std::uint64_t a0 = std::uint64_t{node_a.anchor[other]} * parts;
+      const std::uint64_t b0 = std::uint64_t{node_b.anchor[other]} * parts;
       bool touching = false;
       for (int i = 0; i < parts && !touching; ++i) {
         if (!fa[i]) continue;

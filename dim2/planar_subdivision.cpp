@@ -224,7 +224,7 @@ class Subdivision {
   bool remove_bridges() {
     bool any = false;
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      if (alive_[e] && face_[2 * e] == face_[2 * e + 1]) {
+      if (alive_[e] && face_[2 * std::size_t{e}] == face_[2 * std::size_t{e} + 1]) {
         alive_[e] = 0;
         ++repairs_.bridge;
         any = true;
