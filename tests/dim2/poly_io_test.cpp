@@ -56,6 +56,23 @@ TEST(PolyIoTest, SamplesSegmentsWithOneObjectPerCurve) {
   EXPECT_EQ(four[PointId(1)], Vec<2>(0.25, 0));
 }
 
+TEST(PolyIoTest, SurfaceLinksFollowEachClosedCurve) {
+  PolyFile square;
+  square.vertices = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  square.segments = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  const Surface s = poly_surface(square, 3);
+  ASSERT_EQ(s.points.size(), 12u);
+  ASSERT_EQ(s.links.size(), 12u);
+  // Every point has two links and consecutive samples are a third of a side apart: one cycle.
+  std::vector<int> degree(12, 0);
+  for (const Link& l : s.links) {
+    ++degree[l[0]];
+    ++degree[l[1]];
+    EXPECT_NEAR((s.points[PointId{l[0]}] - s.points[PointId{l[1]}]).norm(), 1.0 / 3, 1e-15);
+  }
+  for (const int d : degree) EXPECT_EQ(d, 2);
+}
+
 TEST(PolyIoTest, BadInputNamesFileLineAndProblem) {
   EXPECT_EQ(error_of("3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n1 0\n0 0 3\n0\n"),
             "d.poly:6: segment 0 names vertex 3, which does not exist");
