@@ -137,6 +137,10 @@ printf '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\
 png "$work/blob.png" 6 5 255,255,255,255,255,255,255,0,0,0,255,255,255,0,0,0,0,255,255,255,0,0,255,255,255,255,255,255,255,255
 "$cdfmesh" surface --image "$work/blob.png" --levels 1,2,3 --min-leaf 1 --merge interior,between \
   --out "$work/m3" > /dev/null && check_mesh "surface from an image" "$work/m3" || fail "surface from an image"
+"$cdfmesh" surface --image "$work/blob.png" --thick --threshold 100 --levels 1,2 --min-leaf 1 \
+  --out "$work/m4" > /dev/null && check_mesh "surface from a thick image" "$work/m4" || fail "surface from a thick image"
+/usr/bin/python3 -c "import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); assert b['surface_points'] == a['surface_points'] + 9" \
+  "$work/m3/stats.json" "$work/m4/stats.json" && pass || fail "--thick adds a point per object pixel"
 "$cdfmesh" case circle --out "$work/c1" > /dev/null && check_mesh "case circle" "$work/c1" || fail "case circle"
 "$cdfmesh" case --list | grep -q '^rectangle-diamond' && pass || fail "case list has the image cases"
 png "$work/white.png" 3 2 255,255,255,255,255,255
