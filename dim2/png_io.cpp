@@ -1,8 +1,11 @@
 #include "dim2/png_io.h"
 
+#include <png.h>
+
 #include <algorithm>
 #include <boost/gil.hpp>
 #include <boost/gil/extension/io/png.hpp>
+#include <cstdint>
 #include <fstream>
 
 #include "core/errors.h"
@@ -19,18 +22,27 @@ GrayImage read_png(const std::string& path) {
         return static_cast<unsigned char>(a) == b;
       }))
     throw InputError(path + ": not a PNG file");
-  boost::gil::gray8_image_t image;
-  try {
-    boost::gil::read_and_convert_image(path, image, boost::gil::png_tag{});
-  } catch (const std::exception& e) {
-    throw InputError(path + ": unreadable PNG: " + e.what());
+  // libpng's simplified API reports corrupt data by return value; GIL's reader longjmps out of
+  // its own C++ frames on it, which leaks and skips destructors.
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str()))
+    throw InputError(path + ": unreadable PNG: " + image.message);
+  if (image.width == 0 || image.height == 0) {
+    png_image_free(&image);
+    throw InputError(path + ": the image is empty");
   }
-  GrayImage out{static_cast<int>(image.width()), static_cast<int>(image.height()), {}};
-  if (out.width == 0 || out.height == 0) throw InputError(path + ": the image is empty");
-  out.gray.reserve(std::size_t(out.width) * out.height);
-  const auto view = boost::gil::const_view(image);
-  for (int r = 0; r < out.height; ++r)
-    for (int c = 0; c < out.width; ++c) out.gray.push_back(view(c, r)[0]);
+  if (std::uint64_t{image.width} * image.height > max_png_pixels) {
+    png_image_free(&image);
+    throw LimitError(path + ": " + std::to_string(image.width) + " x " +
+                     std::to_string(image.height) + " pixels is more than the limit of " +
+                     std::to_string(max_png_pixels));
+  }
+  image.format = PNG_FORMAT_GRAY;
+  GrayImage out{static_cast<int>(image.width), static_cast<int>(image.height), {}};
+  out.gray.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, out.gray.data(), 0, nullptr))
+    throw InputError(path + ": unreadable PNG: " + image.message);
   return out;
 }
 

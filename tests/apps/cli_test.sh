@@ -146,6 +146,13 @@ png "$work/blob.png" 6 5 255,255,255,255,255,255,255,0,0,0,255,255,255,0,0,0,0,2
 png "$work/white.png" 3 2 255,255,255,255,255,255
 printf 'not a png' > "$work/text.png"
 printf '2 2 0 0\n1 0 0\n2 1 0\n1 0\n1 1 3\n0\n' > "$work/missing.poly"
+/usr/bin/python3 - "$work/huge.png" <<'PY'
+import struct, sys, zlib
+chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
+open(sys.argv[1], "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 70000, 70000, 8, 0, 0, 0, 0))
+                              + chunk(b"IDAT", zlib.compress(b"\0")) + chunk(b"IEND", b""))
+PY
+bad "huge image" "more than the limit" $(surface --image "$work/huge.png" --levels 1 --min-leaf 1)
 bad "white image" "no object pixels" $(surface --image "$work/white.png" --levels 1 --min-leaf 1)
 bad "not a png" "not a PNG file" $(surface --image "$work/text.png" --levels 1 --min-leaf 1)
 bad "missing png" "cannot open" $(surface --image "$work/none.png" --levels 1 --min-leaf 1)
