@@ -96,6 +96,9 @@ int run_surface(const std::vector<std::string>& args) {
   const SurfaceMesh result = mesh_surface(surface, job);
   progress.finish(result.field.tree().leaf_count());
   write_surface(result, get(vm, "out"), window);
+  std::cout << result.points->size() << " surface points, " << result.mesh.nodes.size()
+            << " nodes, " << result.mesh.polygon_count() << " polygons, "
+            << result.mesh.repairs.total() << " repairs -> " << get(vm, "out") << "\n";
   return 0;
 }
 

@@ -30,6 +30,7 @@ bool same_direction(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
 }
 
 constexpr std::uint32_t none = UINT32_MAX;
+constexpr int max_joining_passes = 16;
 
 /// The repair loop over a graph whose edges are alive or dead, with half-edges 2e (a to b) and
 /// 2e + 1 (b to a) and faces traced from exact angular orders.
@@ -41,10 +42,12 @@ class Subdivision {
   PolygonMesh run() {
     merge_coincident();
     drop_crossings();
-    for (;;) {
+    // Every pass removes edges, except a join of nested components; after a few passes nested
+    // components are removed instead of joined, so the loop ends whatever the input.
+    for (int pass = 0;; ++pass) {
       remove_hanging();
       trace_faces();
-      if (remove_bridges() || remove_pinches() || join_islands()) continue;
+      if (remove_bridges() || remove_pinches() || join_islands(pass < max_joining_passes)) continue;
       break;
     }
     return result();
@@ -233,6 +236,12 @@ class Subdivision {
     return any;
   }
 
+  /// The weaker an edge, the sooner a pinch removes it; joins made for nested components go
+  /// last, so a pinch never undoes one.
+  int pinch_rank(std::uint32_t e) const {
+    return edges_[e].kind == EdgeKind::joining ? -1 : static_cast<int>(edges_[e].kind);
+  }
+
   /// Removes, in every bounded face that meets itself at a node, the weakest edge there.
   bool remove_pinches() {
     std::vector<std::uint32_t> seen(xy_.size(), none);
@@ -255,8 +264,8 @@ class Subdivision {
       do {
         if (origin(h) == pinch || dest(h) == pinch) {
           const std::uint32_t e = h / 2;
-          if (worst == none || std::make_tuple(edges_[e].kind, length2(edges_[e])) >
-                                   std::make_tuple(edges_[worst].kind, length2(edges_[worst])))
+          if (worst == none || std::make_tuple(pinch_rank(e), length2(edges_[e])) >
+                                   std::make_tuple(pinch_rank(worst), length2(edges_[worst])))
             worst = e;
         }
         h = next(h);
@@ -305,7 +314,7 @@ class Subdivision {
 
   /// Joins every component nested in a bounded face of another by two non-crossing edges, which
   /// split the face with a hole into two; removes a component no such pair of edges reaches.
-  bool join_islands() {
+  bool join_islands(bool join) {
     std::vector<std::uint32_t> parent(xy_.size());
     std::iota(parent.begin(), parent.end(), 0u);
     const auto root = [&](std::uint32_t v) {
@@ -353,7 +362,8 @@ class Subdivision {
       }
       if (around == none) continue;
       changed = true;
-      if (!bridge_twice(island, rings[around], grid)) remove_component(component_of_face[o], root);
+      if (!join || !bridge_twice(island, rings[around], grid))
+        remove_component(component_of_face[o], root);
     }
     return changed;
   }

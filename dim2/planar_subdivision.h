@@ -20,6 +20,7 @@ struct Repairs {
   std::size_t pinch = 0;       ///< edges removed where a face met itself at a node
   std::size_t hole = 0;        ///< edges added to join a nested component to the face around it
   std::size_t island = 0;      ///< edges removed with a nested component no edge could join
+                               ///< (or still nested after 16 passes of the repair loop)
   std::size_t isolated = 0;    ///< nodes dropped for having no edge left
 
   std::size_t total() const {
