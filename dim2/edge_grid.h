@@ -26,15 +26,23 @@ class EdgeGrid {
   }
 
   void insert(std::uint32_t id, const Vec<2>& a, const Vec<2>& b) {
-    visit_cells(a, b, [&](std::vector<std::uint32_t>& l) { l.push_back(id); });
+    visit_cells(a, b, [&](std::size_t cell) { lists_[cell].push_back(id); });
+  }
+
+  std::size_t cell_count() const { return lists_.size(); }
+
+  /// Calls fn(cell) for every cell number the segment [a, b] passes through.
+  template <class Fn>
+  void for_each_cell(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
+    visit_cells(a, b, [&](std::size_t cell) { fn(cell); });
   }
 
   /// Calls fn(id) once for every segment inserted into a cell the segment [a, b] passes through.
   template <class Fn>
   void for_each_near(const Vec<2>& a, const Vec<2>& b, Fn&& fn) {
     ++visit_;
-    visit_cells(a, b, [&](std::vector<std::uint32_t>& l) {
-      for (const std::uint32_t id : l) {
+    visit_cells(a, b, [&](std::size_t cell) {
+      for (const std::uint32_t id : lists_[cell]) {
         if (id >= stamp_.size()) stamp_.resize(id + 1, 0);
         if (stamp_[id] == visit_) continue;
         stamp_[id] = visit_;
@@ -51,7 +59,7 @@ class EdgeGrid {
   /// Visits the cells the segment passes through: column by column, the rows its y-range
   /// within the column covers, padded so that rounding cannot lose a cell two segments share.
   template <class Fn>
-  void visit_cells(const Vec<2>& a, const Vec<2>& b, Fn&& fn) {
+  void visit_cells(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
     const Vec<2>& p = a.x() <= b.x() ? a : b;
     const Vec<2>& q = a.x() <= b.x() ? b : a;
     const int x0 = cell_of(p.x(), 0), x1 = cell_of(q.x(), 0);
@@ -66,7 +74,7 @@ class EdgeGrid {
         yb = p.y() + slope * (right - p.x());
       }
       const int y0 = cell_of(std::min(ya, yb) - pad, 1), y1 = cell_of(std::max(ya, yb) + pad, 1);
-      for (int y = y0; y <= y1; ++y) fn(lists_[std::size_t(y) * cells_[0] + x]);
+      for (int y = y0; y <= y1; ++y) fn(std::size_t(y) * cells_[0] + x);
     }
   }
 

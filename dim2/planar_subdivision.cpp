@@ -120,21 +120,39 @@ class Subdivision {
     });
     double typical = 0;
     if (!order.empty()) typical = std::sqrt(len2[order[order.size() / 2]]);
-    EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
+    const EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
+    // Each cell lists the edges through it in priority order, in one flat array: an edge need
+    // only be checked against the kept edges before it, and a cell's scan stops at itself.
+    std::vector<std::uint32_t> begin(grid.cell_count() + 1, 0);
+    for (const std::uint32_t e : order)
+      grid.for_each_cell(xy_[edges_[e].a], xy_[edges_[e].b],
+                         [&](std::size_t cell) { ++begin[cell + 1]; });
+    std::partial_sum(begin.begin(), begin.end(), begin.begin());
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1), listed(begin.back());
+    std::vector<std::array<Vec<2>, 2>> ends(order.size());
+    for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
+      const MeshEdge& e = edges_[order[rank]];
+      ends[rank] = {xy_[e.a], xy_[e.b]};
+      grid.for_each_cell(xy_[e.a], xy_[e.b],
+                         [&](std::size_t cell) { listed[fill[cell]++] = rank; });
+    }
+    std::vector<char> kept(order.size(), 0);
     alive_.assign(edges_.size(), 0);
-    for (const std::uint32_t e : order) {
-      const Vec<2>& a = xy_[edges_[e].a];
-      const Vec<2>& b = xy_[edges_[e].b];
+    for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
+      const auto& [a, b] = ends[rank];
       bool clash = false;
-      grid.for_each_near(a, b, [&](std::uint32_t f) {
-        clash = clash || segments_conflict(a, b, xy_[edges_[f].a], xy_[edges_[f].b]);
+      grid.for_each_cell(a, b, [&](std::size_t cell) {
+        for (std::uint32_t i = begin[cell]; !clash && listed[i] != rank; ++i) {
+          const std::uint32_t f = listed[i];
+          clash = kept[f] && segments_conflict(a, b, ends[f][0], ends[f][1]);
+        }
       });
       if (clash) {
         ++repairs_.crossing;
         continue;
       }
-      alive_[e] = 1;
-      grid.insert(e, a, b);
+      kept[rank] = 1;
+      alive_[order[rank]] = 1;
     }
   }
 
