@@ -3,15 +3,31 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <numeric>
 
 namespace cdf {
 namespace {
 
 /// The flood fill of thesis Fig. 3.9, with a visit stamp per leaf so no search clears anything.
+/// What a search reads of each leaf (box, bounds, nodes) sits in flat arrays in Morton order.
 class FloodFill {
  public:
   FloodFill(const ContourSetting& s, const MeshGraph& graph)
-      : s_(s), graph_(graph), stamp_(s.adjacency.size(), 0), mine_(s.field.points().size(), 0) {}
+      : s_(s),
+        graph_(graph),
+        stamp_(s.adjacency.size(), 0),
+        mine_(s.field.points().size(), 0),
+        node_begin_(s.adjacency.size() + 1, 0) {
+    leaves_.reserve(s.adjacency.size());
+    for (const NodeId id : s.adjacency.leaves())
+      leaves_.push_back({s.field.tree().box(id), s.field.dmin2(id), s.field.dmax2(id)});
+    for (std::uint32_t n = 0; n < graph.size(); ++n) ++node_begin_[graph.leaf_of[n] + 1];
+    std::partial_sum(node_begin_.begin(), node_begin_.end(), node_begin_.begin());
+    nodes_.resize(graph.size());
+    std::vector<std::uint32_t> fill(node_begin_.begin(), node_begin_.end() - 1);
+    for (std::uint32_t n = 0; n < graph.size(); ++n)
+      nodes_[fill[graph.leaf_of[n]]++] = {graph.level_of[n], n};
+  }
 
   /// The node of `target` nearest x (lowest number among ties) in the leaves reachable from
   /// `start`, or MeshGraph::none. Leaves are visited nearest box first, and the search stops once
@@ -23,7 +39,6 @@ class FloodFill {
       return std::any_of(theirs.begin(), theirs.end(),
                          [&](PointId p) { return mine_[index(p)] == visit_; });
     };
-    const Tree<2>& tree = s_.field.tree();
     heap_.clear();
     heap_.push_back({0.0, start});
     stamp_[start] = visit_;
@@ -33,7 +48,7 @@ class FloodFill {
       std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
       const std::uint32_t a = heap_.back().second;
       heap_.pop_back();
-      const std::uint32_t n = graph_.node_at(a, target);
+      const std::uint32_t n = node_at(a, target);
       if (n != MeshGraph::none) {
         const double d2 = dist2<2>(x, graph_.xy[n]);
         if (d2 < best2 || (d2 == best2 && n < best)) {
@@ -44,10 +59,9 @@ class FloodFill {
       for (const auto& nb : s_.adjacency.neighbours_of(a)) {
         if (stamp_[nb.leaf] == visit_) continue;
         stamp_[nb.leaf] = visit_;
-        const NodeId id = s_.adjacency.leaf(nb.leaf);
-        if (s_.field.dmin2(id) <= hi2 && lo2 <= s_.field.dmax2(id) &&
-            shares(s_.nearest.of(nb.leaf))) {
-          heap_.push_back({min_dist2<2>(x, tree.box(id)), nb.leaf});
+        const LeafRecord& leaf = leaves_[nb.leaf];
+        if (leaf.dmin2 <= hi2 && lo2 <= leaf.dmax2 && shares(s_.nearest.of(nb.leaf))) {
+          heap_.push_back({min_dist2<2>(x, leaf.box), nb.leaf});
           std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
         }
       }
@@ -56,12 +70,26 @@ class FloodFill {
   }
 
  private:
+  struct LeafRecord {
+    Box<2> box;
+    double dmin2, dmax2;
+  };
+
+  std::uint32_t node_at(std::uint32_t leaf, int level) const {
+    for (std::uint32_t i = node_begin_[leaf]; i < node_begin_[leaf + 1]; ++i)
+      if (nodes_[i].first == level) return nodes_[i].second;
+    return MeshGraph::none;
+  }
+
   const ContourSetting& s_;
   const MeshGraph& graph_;
   std::vector<std::uint32_t> stamp_;  ///< leaves seen in the current search
   std::vector<std::uint32_t> mine_;   ///< the start leaf's candidates in the current search
   std::uint32_t visit_ = 0;
   std::vector<std::pair<double, std::uint32_t>> heap_;  ///< (box distance^2 to x, leaf)
+  std::vector<LeafRecord> leaves_;
+  std::vector<std::uint32_t> node_begin_;  ///< leaf i's nodes: nodes_[begin[i], begin[i+1])
+  std::vector<std::pair<int, std::uint32_t>> nodes_;  ///< (level, node)
 };
 
 }  // namespace
