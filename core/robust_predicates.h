@@ -30,6 +30,11 @@ int in_sphere(const std::array<Vec<D>, D + 1>& simplex, const Vec<D>& x);
 template <int D>
 int lifted_sign(const std::array<Vec<D>, D + 1>& simplex, const Vec<D>& x);
 
+/// The planar orientation of a, b, c: +1 counter-clockwise, 0 collinear, -1 clockwise.
+inline int orient(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c) {
+  return orientation<2>({a, b, c});
+}
+
 extern template int orientation<2>(const std::array<Vec<2>, 3>&);
 extern template int orientation<3>(const std::array<Vec<3>, 4>&);
 extern template int in_sphere<2>(const std::array<Vec<2>, 3>&, const Vec<2>&);

@@ -16,10 +16,6 @@ std::string real(double v) {
   return buf;
 }
 
-int orient(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c) {
-  return orientation<2>({a, b, c});
-}
-
 }  // namespace
 
 void write_nodes_csv(const PolygonMesh& mesh, std::ostream& out) {

@@ -7,16 +7,10 @@
 namespace cdf {
 
 double polygon_area(const PolygonMesh& mesh, std::size_t polygon) {
-  const std::uint32_t b = mesh.polygon_begin[polygon], e = mesh.polygon_begin[polygon + 1];
-  // Relative to the first node: far from the origin the shoelace terms would cancel.
-  const Vec<2>& o = mesh.nodes[mesh.polygon_nodes[b]];
-  double twice = 0;
-  for (std::uint32_t i = b + 1; i + 1 < e; ++i) {
-    const Vec<2> p = mesh.nodes[mesh.polygon_nodes[i]] - o;
-    const Vec<2> q = mesh.nodes[mesh.polygon_nodes[i + 1]] - o;
-    twice += p.x() * q.y() - p.y() * q.x();
-  }
-  return 0.5 * twice;
+  return ring_area(mesh.nodes,
+                   std::span(mesh.polygon_nodes)
+                       .subspan(mesh.polygon_begin[polygon],
+                                mesh.polygon_begin[polygon + 1] - mesh.polygon_begin[polygon]));
 }
 
 MeshQuality mesh_quality(const PolygonMesh& mesh) {

@@ -1,8 +1,8 @@
 #include "dim2/offset_contours.h"
 
 #include <algorithm>
-#include <numeric>
 
+#include "core/disjoint_sets.h"
 #include "core/leaf_sampler.h"
 
 namespace cdf {
@@ -140,21 +140,16 @@ void contour_offsets(const ContourSetting& s, MeshGraph& graph) {
 std::vector<std::uint32_t> surface_components(const Field<2>& field,
                                               const LeafAdjacency<2>& adjacency,
                                               const MeshGraph& graph) {
-  std::vector<std::uint32_t> parent(graph.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  const auto root = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+  DisjointSets components(graph.size());
   for (const MeshEdge& e : graph.edges)
-    if (e.kind == EdgeKind::surface) parent[root(e.a)] = root(e.b);
+    if (e.kind == EdgeKind::surface) components.join_under(e.b, e.a);
   std::vector<std::uint32_t> number(graph.size(), MeshGraph::none);
   std::uint32_t next = 0;
   const PointSet<2>& points = field.points();
   std::vector<std::uint32_t> objects(points.size());
   for (std::uint32_t p = 0; p < points.size(); ++p) {
     const std::uint32_t leaf = adjacency.dense(field.tree().locate(points[PointId{p}]));
-    std::uint32_t& c = number[root(graph.node_at(leaf, 0))];
+    std::uint32_t& c = number[components.find(graph.node_at(leaf, 0))];
     if (c == MeshGraph::none) c = next++;
     objects[p] = c;
   }

@@ -5,15 +5,12 @@
 #include <numeric>
 #include <tuple>
 
+#include "core/disjoint_sets.h"
 #include "core/robust_predicates.h"
 #include "dim2/edge_grid.h"
 
 namespace cdf {
 namespace {
-
-int orient(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c) {
-  return orientation<2>({a, b, c});
-}
 
 bool within_box(const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
   return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
@@ -139,7 +136,8 @@ class Subdivision {
     std::vector<char> kept(order.size(), 0);
     alive_.assign(edges_.size(), 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
-      const auto& [a, b] = ends[rank];
+      const Vec<2>& a = ends[rank][0];
+      const Vec<2>& b = ends[rank][1];
       bool clash = false;
       grid.for_each_cell(a, b, [&](std::size_t cell) {
         for (std::uint32_t i = begin[cell]; !clash && listed[i] != rank; ++i) {
@@ -320,31 +318,16 @@ class Subdivision {
     return winding != 0;
   }
 
-  double area(const std::vector<std::uint32_t>& ring) const {
-    double twice = 0;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const Vec<2>& a = xy_[ring[i]];
-      const Vec<2>& b = xy_[ring[(i + 1) % ring.size()]];
-      twice += a.x() * b.y() - a.y() * b.x();
-    }
-    return 0.5 * twice;
-  }
-
   /// Joins every component nested in a bounded face of another by two non-crossing edges, which
   /// split the face with a hole into two; removes a component no such pair of edges reaches.
   bool join_islands(bool join) {
-    std::vector<std::uint32_t> parent(xy_.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    const auto root = [&](std::uint32_t v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
+    DisjointSets components(xy_.size());
     for (std::uint32_t e = 0; e < edges_.size(); ++e)
-      if (alive_[e]) parent[root(edges_[e].a)] = root(edges_[e].b);
+      if (alive_[e]) components.join_under(edges_[e].b, edges_[e].a);
     std::vector<std::uint32_t> outer;  // the outer face of each component, by its root
     std::vector<std::uint32_t> component_of_face(face_first_.size());
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-      const std::uint32_t c = root(origin(face_first_[f]));
+      const std::uint32_t c = components.find(origin(face_first_[f]));
       component_of_face[f] = c;
       if (!bounded_[f]) outer.push_back(f);
     }
@@ -372,7 +355,7 @@ class Subdivision {
       for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
         if (!bounded_[f] || component_of_face[f] == component_of_face[o]) continue;
         if (!within_box(q, boxes[f].lo, boxes[f].hi) || !inside(rings[f], q)) continue;
-        const double a = area(rings[f]);
+        const double a = ring_area(xy_, rings[f]);
         if (a < around_area) {
           around_area = a;
           around = f;
@@ -381,7 +364,7 @@ class Subdivision {
       if (around == none) continue;
       changed = true;
       if (!join || !bridge_twice(island, rings[around], grid))
-        remove_component(component_of_face[o], root);
+        remove_component(component_of_face[o], components);
     }
     return changed;
   }
@@ -420,10 +403,9 @@ class Subdivision {
     return false;
   }
 
-  template <class Root>
-  void remove_component(std::uint32_t c, Root& root) {
+  void remove_component(std::uint32_t c, DisjointSets& components) {
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      if (alive_[e] && root(edges_[e].a) == c) {
+      if (alive_[e] && components.find(edges_[e].a) == c) {
         alive_[e] = 0;
         ++repairs_.island;
       }
@@ -496,6 +478,16 @@ bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const 
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
          (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
+}
+
+double ring_area(const std::vector<Vec<2>>& xy, std::span<const std::uint32_t> ring) {
+  double twice = 0;
+  const Vec<2>& o = xy[ring[0]];
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
+    const Vec<2> p = xy[ring[i]] - o, q = xy[ring[i + 1]] - o;
+    twice += p.x() * q.y() - p.y() * q.x();
+  }
+  return 0.5 * twice;
 }
 
 PolygonMesh planar_subdivision(const MeshGraph& graph) {

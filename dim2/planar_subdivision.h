@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dim2/mesh_graph.h"
@@ -46,6 +47,10 @@ struct PolygonMesh {
 /// first in EdgeKind wins, then the shorter edge. Exact predicates decide every crossing and
 /// every angular order.
 PolygonMesh planar_subdivision(const MeshGraph& graph);
+
+/// The signed area of the polygon through xy[ring[0]], xy[ring[1]], ..., computed relative to
+/// its first node so that coordinates far from the origin do not cancel.
+double ring_area(const std::vector<Vec<2>>& xy, std::span<const std::uint32_t> ring);
 
 /// Whether two segments meet other than at a shared end: a proper crossing, an end on the other's
 /// interior, or a collinear overlap. Exact.

@@ -1,8 +1,8 @@
 #include "dim2/poly_io.h"
 
 #include <fstream>
-#include <numeric>
 
+#include "core/disjoint_sets.h"
 #include "core/errors.h"
 #include "core/text_fields.h"
 
@@ -98,19 +98,14 @@ PolyFile read_poly_file(const std::string& path) {
 
 PointSet<2> sample_segments(const PolyFile& poly, int per_segment) {
   // Curves are the connected components of the segment graph (union-find over vertices).
-  std::vector<std::uint32_t> parent(poly.vertices.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  const auto root = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const auto& s : poly.segments) parent[root(s[0])] = root(s[1]);
+  DisjointSets curves_of(poly.vertices.size());
+  for (const auto& s : poly.segments) curves_of.join_under(s[1], s[0]);
   std::vector<std::uint32_t> curve(poly.vertices.size(), UINT32_MAX);
   std::uint32_t curves = 0;
   std::vector<Vec<2>> pts;
   std::vector<std::uint32_t> objects;
   for (const auto& s : poly.segments) {
-    std::uint32_t& c = curve[root(s[0])];
+    std::uint32_t& c = curve[curves_of.find(s[0])];
     if (c == UINT32_MAX) c = curves++;
     const Vec<2>& a = poly.vertices[s[0]];
     const Vec<2>& b = poly.vertices[s[1]];
