@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "core/types.h"
 
@@ -30,8 +31,19 @@ int in_sphere(const std::array<Vec<D>, D + 1>& simplex, const Vec<D>& x);
 template <int D>
 int lifted_sign(const std::array<Vec<D>, D + 1>& simplex, const Vec<D>& x);
 
-/// The planar orientation of a, b, c: +1 counter-clockwise, 0 collinear, -1 clockwise.
+/// The planar orientation of a, b, c: +1 counter-clockwise, 0 collinear, -1 clockwise. Inline
+/// with Shewchuk's first error bound, for hot loops; what the bound cannot certify (and tiny
+/// magnitudes, where products could underflow) goes to orientation<2>.
 inline int orient(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c) {
+  const double left = (a.x() - c.x()) * (b.y() - c.y());
+  const double right = (a.y() - c.y()) * (b.x() - c.x());
+  const double det = left - right;
+  const double sum = std::abs(left) + std::abs(right);
+  const double bound = 3.3306690738754716e-16 * sum;  // (3 + 16 eps) eps
+  if (sum > 1e-280) {
+    if (det > bound) return 1;
+    if (-det > bound) return -1;
+  }
   return orientation<2>({a, b, c});
 }
 

@@ -473,8 +473,11 @@ bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const 
     const Vec<2>& q = ac || bc ? d : c;
     return orient(v, p, q) == 0 && same_direction(v, p, q);
   }
+  // Both ends of one segment strictly on one side of the other: apart, after two predicates.
   const int o1 = orient(a, b, c), o2 = orient(a, b, d);
+  if (o1 == o2 && o1 != 0) return false;
   const int o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o3 == o4 && o3 != 0) return false;
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
          (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));

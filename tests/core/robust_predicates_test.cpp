@@ -174,5 +174,22 @@ TYPED_TEST(RobustPredicatesTest, VerticesLieOnTheirSphere) {
   }
 }
 
+TEST(RobustPredicatesTest2D, InlineOrientAgreesWithTheExactPredicate) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> exponent(-40, 40);
+  for (int t = 0; t < 20000; ++t) {
+    const double scale = std::ldexp(1.0, exponent(rng));
+    const Vec<2> a(u(rng) * scale, u(rng) * scale), b(u(rng) * scale, u(rng) * scale);
+    // Points on, or a few ulps off, the line through a and b, and random ones.
+    Vec<2> c = a + u(rng) * (b - a);
+    if (t % 3 == 1) c.x() = std::nextafter(c.x(), HUGE_VAL);
+    if (t % 3 == 2) c = Vec<2>(u(rng) * scale, u(rng) * scale);
+    ASSERT_EQ(orient(a, b, c), orientation<2>({a, b, c})) << t;
+  }
+  const Vec<2> tiny(1e-300, 1e-300), tinier(2e-300, 3e-300);
+  EXPECT_EQ(orient(Vec<2>::Zero(), tiny, tinier), orientation<2>({Vec<2>::Zero(), tiny, tinier}));
+}
+
 }  // namespace
 }  // namespace cdf::test
