@@ -1,17 +1,15 @@
 #include "algorithms/surface_stats.h"
 
-#include <cstdio>
 #include <set>
 
+#include "core/text_fields.h"
 #include "dim2/mesh_quality.h"
 
 namespace cdf {
 namespace {
 
-std::string real(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+std::string short_real(double v) {
+  return format_real(v, 6);
 }
 
 }  // namespace
@@ -29,10 +27,10 @@ void write_surface_stats(const SurfaceMesh& r, std::ostream& out) {
   if (m.polygon_count() > 0) {
     const MeshQuality q = mesh_quality(m);
     out << ",\n  \"max_edges_per_polygon\": " << q.max_edges_per_polygon
-        << ",\n  \"quality\": {\"min_angle\": " << real(q.min_angle)
-        << ", \"max_angle\": " << real(q.max_angle)
-        << ", \"min_aspect_ratio\": " << real(q.min_aspect_ratio)
-        << ", \"max_aspect_ratio\": " << real(q.max_aspect_ratio) << "}";
+        << ",\n  \"quality\": {\"min_angle\": " << short_real(q.min_angle)
+        << ", \"max_angle\": " << short_real(q.max_angle)
+        << ", \"min_aspect_ratio\": " << short_real(q.min_aspect_ratio)
+        << ", \"max_aspect_ratio\": " << short_real(q.max_aspect_ratio) << "}";
   } else {
     out << ",\n  \"max_edges_per_polygon\": 0,\n  \"quality\": null";
   }
@@ -49,10 +47,10 @@ void write_surface_stats(const SurfaceMesh& r, std::ostream& out) {
       << ",\n  \"seconds\": {";
   double total = 0;
   for (const auto& [phase, s] : r.seconds) {
-    out << '"' << phase << "\": " << real(s) << ", ";
+    out << '"' << phase << "\": " << short_real(s) << ", ";
     total += s;
   }
-  out << "\"total\": " << real(total) << "}\n}\n";
+  out << "\"total\": " << short_real(total) << "}\n}\n";
 }
 
 }  // namespace cdf

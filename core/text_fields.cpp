@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include "core/errors.h"
 
@@ -61,6 +62,12 @@ std::vector<double> parse_real_list(std::string_view text, const std::string& wh
     start = comma + 1;
   }
   return out;
+}
+
+std::string format_real(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
 }
 
 }  // namespace cdf

@@ -24,6 +24,9 @@ double parse_real(std::string_view field, const std::string& where);
 /// @throw InputError otherwise
 std::uint32_t parse_index(std::string_view field, const std::string& where);
 
+/// Formats a real with `digits` significant digits (17, the default, reads back exactly).
+std::string format_real(double v, int digits = 17);
+
 /// Parses a comma-separated list of finite reals ("1,2.5,3").
 /// @throw InputError naming `what` if a field is not a finite number
 std::vector<double> parse_real_list(std::string_view text, const std::string& what);

@@ -2,27 +2,17 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <vector>
 
 #include "core/robust_predicates.h"
+#include "core/text_fields.h"
 
 namespace cdf {
-namespace {
-
-std::string real(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-}  // namespace
-
 void write_nodes_csv(const PolygonMesh& mesh, std::ostream& out) {
   out << "x,y,level\n";
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
-    out << real(mesh.nodes[n].x()) << ',' << real(mesh.nodes[n].y()) << ',' << mesh.levels[n]
-        << '\n';
+    out << format_real(mesh.nodes[n].x()) << ',' << format_real(mesh.nodes[n].y()) << ','
+        << mesh.levels[n] << '\n';
 }
 
 void write_edges_csv(const PolygonMesh& mesh, std::ostream& out) {
@@ -50,10 +40,11 @@ void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distan
          "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
   for (const int level : mesh.levels) out << level << '\n';
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
-  for (const double d : wall_distance) out << real(d) << '\n';
+  for (const double d : wall_distance) out << format_real(d) << '\n';
   out << "</DataArray>\n</PointData>\n<Points>\n"
          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec<2>& x : mesh.nodes) out << real(x.x()) << ' ' << real(x.y()) << " 0\n";
+  for (const Vec<2>& x : mesh.nodes)
+    out << format_real(x.x()) << ' ' << format_real(x.y()) << " 0\n";
   out << "</DataArray>\n</Points>\n<Cells>\n"
          "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t p = 0; p < mesh.polygon_count(); ++p) {
@@ -125,8 +116,8 @@ void write_mesh_msh(const PolygonMesh& mesh, std::ostream& out) {
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
   }
-  const std::string box =
-      real(lo.x()) + ' ' + real(lo.y()) + " 0 " + real(hi.x()) + ' ' + real(hi.y()) + " 0";
+  const std::string box = format_real(lo.x()) + ' ' + format_real(lo.y()) + " 0 " +
+                          format_real(hi.x()) + ' ' + format_real(hi.y()) + " 0";
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
          "$PhysicalNames\n3\n1 1 \"surface\"\n1 2 \"outermost\"\n2 3 \"domain\"\n"
          "$EndPhysicalNames\n$Entities\n0 2 1 0\n"
@@ -134,7 +125,8 @@ void write_mesh_msh(const PolygonMesh& mesh, std::ostream& out) {
   const std::size_t n = mesh.nodes.size();
   out << "$Nodes\n1 " << n << " 1 " << n << "\n2 1 0 " << n << '\n';
   for (std::size_t i = 1; i <= n; ++i) out << i << '\n';
-  for (const Vec<2>& x : mesh.nodes) out << real(x.x()) << ' ' << real(x.y()) << " 0\n";
+  for (const Vec<2>& x : mesh.nodes)
+    out << format_real(x.x()) << ' ' << format_real(x.y()) << " 0\n";
   out << "$EndNodes\n";
   const int blocks = !surface.empty() + !outer.empty() + !triangles.empty() + !quads.empty();
   const std::size_t elements = surface.size() + outer.size() + triangles.size() + quads.size();
