@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "core/cell_field.h"
+#include "core/text_fields.h"
 
 namespace cdf {
 
 void validate(const RefineOptions& options, double root_side, int tree_max_depth) {
   if (!std::isfinite(options.min_leaf) || !(options.min_leaf > 0))
     throw InputError("--min-leaf: must be a positive finite number, not " +
-                     std::to_string(options.min_leaf));
+                     format_real(options.min_leaf, 6));
   if (options.subsamples < 1 || options.subsamples > CellEvaluator<2>::max_subsamples)
     throw InputError("--subsamples: must be a whole number from 1 to " +
                      std::to_string(CellEvaluator<2>::max_subsamples) + ", not " +
@@ -19,9 +20,9 @@ void validate(const RefineOptions& options, double root_side, int tree_max_depth
                      std::to_string(tree_max_depth));
   // An explicit smaller max_depth accepts larger leaves; the tree's own depth cannot be passed.
   if (std::ldexp(root_side, -tree_max_depth) > options.min_leaf)
-    throw InputError("--min-leaf: " + std::to_string(options.min_leaf) + " needs more than " +
+    throw InputError("--min-leaf: " + format_real(options.min_leaf, 6) + " needs more than " +
                      std::to_string(tree_max_depth) + " levels below a root of side " +
-                     std::to_string(root_side));
+                     format_real(root_side, 6));
 }
 
 }  // namespace cdf
