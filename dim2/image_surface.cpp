@@ -41,7 +41,9 @@ constexpr int dy[4] = {0, 1, 0, -1};
 Surface image_surface(const GrayImage& image, const ImageSurfaceOptions& options,
                       const std::string& name) {
   const int w = image.width, h = image.height;
-  const int threshold = options.threshold >= 0 ? options.threshold : otsu_threshold(image);
+  int threshold = options.threshold >= 0 ? options.threshold : otsu_threshold(image);
+  // A one-valued image has no Otsu split: it is all object when dark, all background when light.
+  if (threshold < 0) threshold = 127;
   const auto object = [&](int c, int r) {
     return c >= 0 && r >= 0 && c < w && r < h && image.at(c, r) <= threshold;
   };

@@ -19,7 +19,8 @@ namespace cdf {
 int otsu_threshold(const GrayImage& image);
 
 struct ImageSurfaceOptions {
-  int threshold = -1;  ///< object pixels are those with gray <= threshold; -1 for Otsu's
+  int threshold = -1;  ///< object pixels are those with gray <= threshold; -1 for Otsu's (127
+                       ///< when every pixel has one value)
   bool thick = false;  ///< also a point at every object pixel's centre (thesis 5.1.4)
 };
 

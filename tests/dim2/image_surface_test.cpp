@@ -82,6 +82,9 @@ TEST(ImageSurface, OtsuSplitsTwoGreyLevelsAndAnExplicitThresholdWins) {
   EXPECT_LT(t, 200);
   EXPECT_EQ(image_surface(image, {}, "otsu").points.size(), 2u * (5 + 10));
   EXPECT_EQ(otsu_threshold(blank(4, 4, 17)), -1);
+  // One value: a dark image is one object filling the frame, a light one has none.
+  EXPECT_EQ(image_surface(blank(3, 2, 0), {}, "black").points.size(), 2u * (3 + 2));
+  EXPECT_THROW(image_surface(blank(3, 2, 200), {}, "light"), InputError);
   EXPECT_EQ(image_surface(image, {250, false}, "all").points.size(), 2u * (10 + 10));
 }
 
