@@ -1,5 +1,6 @@
 #include "algorithms/surface_mesh.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -63,6 +64,14 @@ SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job) {
   std::vector<double> levels = checked_levels(job.levels);
   auto points = std::make_unique<PointSet<2>>(surface.points);
   const Cube<2> root = job.root ? *job.root : default_root(*points, levels.back());
+  const Box<2> root_box = Box<2>::cube(root.lo, root.side);
+  const auto outside =
+      std::count_if(points->coords().begin(), points->coords().end(), [&](const Vec<2>& p) {
+        return (p.array() < root_box.lo.array()).any() || (p.array() > root_box.hi.array()).any();
+      });
+  if (outside > 0)
+    throw InputError("--root: " + std::to_string(outside) + " of the " +
+                     std::to_string(points->size()) + " surface points lie outside the root");
   RefineOptions options;
   options.min_leaf = job.min_leaf;
   options.subsamples = job.subsamples;

@@ -43,7 +43,7 @@ struct SurfaceMesh {
 };
 
 /// @throw InputError for an empty surface, levels not increasing from 0 or not finite, a bad
-///        minimum leaf, subsamples or root (see validate)
+///        minimum leaf, subsamples or root (see validate), or surface points outside the root
 /// @throw LimitError when refinement would need more leaves than `max_leaves`
 SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job);
 

@@ -181,6 +181,10 @@ TEST(SurfaceMesh, BadInputIsRefused) {
   job.levels = {0, 1};
   job.min_leaf = 0;
   EXPECT_THROW(mesh_surface(s, job), InputError);
+  job.min_leaf = 0.1;
+  job.root = Cube<2>{Vec<2>(0, 0), 2};  // the circle of radius 1 about the origin sticks out
+  EXPECT_THROW(mesh_surface(s, job), InputError);
+  job.root.reset();
   job.min_leaf = 1e-6;
   job.max_leaves = 1000;
   EXPECT_THROW(mesh_surface(s, job), LimitError);

@@ -165,6 +165,7 @@ bad "surface bad window" "--window: needs" $(surface --points "$work/circle.txt"
 bad "surface threshold range" "--threshold: must be a whole number" $(surface --image "$work/blob.png" --levels 1 --min-leaf 1 --threshold 300)
 bad "surface leaf limit" "more than 100 leaves" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.001 --max-leaves 100)
 bad "surface nan point" "not a finite number" $(printf 'x,y\n0,nan\n' > "$work/nan.txt"; surface --points "$work/nan.txt" --levels 1 --min-leaf 0.1)
+bad "surface points outside the root" "surface points lie outside the root" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --root 0,0,1)
 bad "surface negative collapse" "--collapse: must not be negative" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --collapse -1)
 
 echo "$passed passed, $failed failed"
