@@ -10,6 +10,7 @@
 #include "algorithms/surface_mesh.h"
 #include "core/point_set.h"
 #include "dim2/png_io.h"
+#include "dim2/poly_io.h"
 
 namespace cdf {
 
@@ -22,7 +23,7 @@ struct FieldCase {
 };
 
 /// A surface-oriented meshing case (thesis Chapter 5): the surface, the job, the close view the
-/// thesis shows, and the image it was segmented from, if any.
+/// thesis shows, and the image or segments it came from, if any.
 struct SurfaceCase {
   std::string name;
   std::string description;
@@ -30,6 +31,7 @@ struct SurfaceCase {
   SurfaceJob job;
   std::optional<Box<2>> window;
   std::optional<GrayImage> image;
+  std::optional<PolyFile> poly;  ///< the segments the surface was sampled from, if any
 };
 
 /// Names and one-line descriptions of every case, in listing order.

@@ -43,7 +43,7 @@ bool in_capsule(double x, double y, const Vec<2>& a, const Vec<2>& b, double rad
 SurfaceCase image_case(std::string name, std::string description, GrayImage image,
                        std::optional<Box<2>> window) {
   SurfaceCase c{std::move(name),   std::move(description), {}, {},
-                std::move(window), std::move(image)};
+                std::move(window), std::move(image),       {}};
   c.surface = image_surface(*c.image, {}, c.name);
   // Thesis 5.1.3: 100 levels every 5 pixels, leaves of 5 pixels, both kinds of merged region.
   for (int k = 1; k <= 100; ++k) c.job.levels.push_back(5.0 * k);
@@ -61,6 +61,7 @@ SurfaceCase circle() {
                 chain(circle_points(Vec<2>(4, 4), 1, 50), true),
                 {},
                 {},
+                {},
                 {}};
   c.job.levels = {0, 0.7, 2, 5};
   c.job.min_leaf = 0.2;
@@ -71,6 +72,7 @@ SurfaceCase sine(std::string name, std::string description) {
   SurfaceCase c{std::move(name),
                 std::move(description),
                 chain(sine_points(0, 4 * std::numbers::pi, 1, 252), false),
+                {},
                 {},
                 {},
                 {}};
@@ -156,7 +158,8 @@ SurfaceCase naca0012() {
                 poly_surface(poly, 1),
                 {},
                 Box<2>{Vec<2>(-0.05, -0.1), Vec<2>(0.25, 0.1)},
-                {}};
+                {},
+                poly};
   c.job.levels = parse_levels("geom:0.005,1.1,20");
   c.job.min_leaf = 0.005;
   // A root of 512 leaves of .005 about the chord, so the leaves are .005 as the thesis says.
@@ -185,6 +188,7 @@ SurfaceCase viscous(std::string name, std::string description, const PointSet<2>
                 thick(coords_of(curve), 0.02, 10),
                 {},
                 Box<2>{Vec<2>(1, -0.5), Vec<2>(2, 0.5)},
+                {},
                 {}};
   c.job.levels = parse_levels("geom:0.01,1.25,12");
   c.job.min_leaf = 0.1;

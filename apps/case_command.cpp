@@ -4,6 +4,7 @@
 #include "algorithms/cases.h"
 #include "apps/command_line.h"
 #include "apps/commands.h"
+#include "apps/staged_output.h"
 #include "apps/write_field.h"
 #include "apps/write_surface.h"
 #include "core/errors.h"
@@ -24,6 +25,11 @@ int run_surface_case(const std::string& name, const std::string& dir) {
   progress.finish(result.field.tree().leaf_count());
   write_surface(result, dir, c.window);
   if (c.image) write_png(*c.image, (std::filesystem::path(dir) / "input.png").string());
+  if (c.poly) {
+    StagedOutput staged;
+    write_poly(*c.poly, staged.open((std::filesystem::path(dir) / "input.poly").string()));
+    staged.commit();
+  }
   std::cout << c.name << ": " << result.points->size() << " surface points, "
             << result.mesh.nodes.size() << " nodes, " << result.mesh.polygon_count()
             << " polygons -> " << dir << "\n";

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct PolyFile {
 PolyFile read_poly(std::istream& in, const std::string& name);
 /// @throw InputError also when the file cannot be opened
 PolyFile read_poly_file(const std::string& path);
+
+/// Writes the .poly format read_poly reads: vertices and segments numbered from 1, no
+/// attributes or markers, reals with 17 significant digits so they read back exactly.
+void write_poly(const PolyFile& poly, std::ostream& out);
 
 /// Surface points from the segments (thesis 4.1.1): `per_segment` points evenly along each
 /// segment, from its start and leaving out its end (so one point per segment gives the

@@ -73,6 +73,19 @@ TEST(PolyIoTest, SurfaceLinksFollowEachClosedCurve) {
   for (const int d : degree) EXPECT_EQ(d, 2);
 }
 
+TEST(PolyIoTest, WrittenFilesReadBackExactly) {
+  PolyFile p;
+  p.vertices = {{0.1, 0.2}, {1.0 / 3, -2e-300}, {7, 1e300}};
+  p.segments = {{0, 1}, {1, 2}, {2, 0}};
+  p.holes = {{0.5, 0.25}};
+  std::stringstream s;
+  write_poly(p, s);
+  const PolyFile back = read_poly(s, "back.poly");
+  EXPECT_EQ(back.vertices, p.vertices);
+  EXPECT_EQ(back.segments, p.segments);
+  EXPECT_EQ(back.holes, p.holes);
+}
+
 TEST(PolyIoTest, BadInputNamesFileLineAndProblem) {
   EXPECT_EQ(error_of("3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n1 0\n0 0 3\n0\n"),
             "d.poly:6: segment 0 names vertex 3, which does not exist");
