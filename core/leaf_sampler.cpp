@@ -18,20 +18,14 @@ LeafSampler<D>::LeafSampler(const Field<D>& field, int parts) : field_(field), p
   corner2_.resize(corners);
   corner_object_.resize(corners);
   sub_min2_.resize(subs);
-  for (int k = 0; k < corners; ++k) {
+  // Digits of a flat index in base `per_axis`, axis 0 least significant.
+  const auto digits = [](int flat, int per_axis) {
     std::array<int, D> at;
-    for (int i = 0, r = k; i < D; ++i, r /= parts + 1) at[i] = r % (parts + 1);
-    corner_at_.push_back(at);
-  }
-  for (int s = 0; s < subs; ++s) sub_at_.push_back(sub_index(s));
-}
-
-template <int D>
-std::array<int, D> LeafSampler<D>::sub_index(int s) const {
-  if (static_cast<std::size_t>(s) < sub_at_.size()) return sub_at_[s];
-  std::array<int, D> at;
-  for (int i = 0; i < D; ++i, s /= parts_) at[i] = s % parts_;
-  return at;
+    for (int i = 0; i < D; ++i, flat /= per_axis) at[i] = flat % per_axis;
+    return at;
+  };
+  for (int k = 0; k < corners; ++k) corner_at_.push_back(digits(k, parts + 1));
+  for (int s = 0; s < subs; ++s) sub_at_.push_back(digits(s, parts));
 }
 
 template <int D>

@@ -25,10 +25,9 @@ class LeafSampler {
   /// @pre field.tree().is_leaf(leaf) and candidates is not empty
   void sample(NodeId leaf, std::span<const PointId> candidates);
 
-  int parts() const { return parts_; }
   int sub_count() const { return static_cast<int>(sub_min2_.size()); }
   /// The position of sub-box s along each axis, in [0, parts).
-  std::array<int, D> sub_index(int s) const;
+  const std::array<int, D>& sub_index(int s) const { return sub_at_[s]; }
   double sub_min2(int s) const { return sub_min2_[s]; }
   /// The largest corner value of sub-box s: attained, so a lower bound of its true maximum.
   double sub_corner_max2(int s) const;
