@@ -151,7 +151,7 @@ TEST(SurfaceMesh, InteriorMaximumOfACircleIsAtItsCentre) {
 }
 
 TEST(SurfaceMesh, SegmentsDefineTheSurfaceEdges) {
-  // A square from segments: its surface edges follow the boundary, none cuts a corner.
+  // The airfoil from segments: its surface edges join surface nodes a few leaves apart.
   const SurfaceCase c = surface_case("naca0012");
   const SurfaceMesh r = mesh_surface(c.surface, c.job);
   std::size_t surface_edges = 0;
@@ -164,6 +164,28 @@ TEST(SurfaceMesh, SegmentsDefineTheSurfaceEdges) {
     EXPECT_LT((r.mesh.nodes[e.a] - r.mesh.nodes[e.b]).norm(), 4 * c.job.min_leaf);
   }
   EXPECT_GT(surface_edges, 100u);
+}
+
+TEST(SurfaceMesh, CorrespondencesAreClassifiedByTheirEndsDegrees) {
+  // Level 0: a, b, c, d; level 1: e, f, g, h; merged: m.
+  //   a-e, a-f: a fan (1-2); b-g, c-g: a shock (2-1); d-h: 1-1; m-e: to a merged node.
+  PolygonMesh mesh;
+  mesh.levels = {0, 0, 0, 0, 1, 1, 1, 1, merged_level};
+  mesh.nodes.assign(mesh.levels.size(), Vec<2>::Zero());
+  constexpr EdgeKind c = EdgeKind::correspondence;
+  mesh.edges = {{0, 4, c},
+                {0, 5, c},
+                {1, 6, c},
+                {2, 6, c},
+                {3, 7, c},
+                {4, 8, c},
+                {4, 5, EdgeKind::contour},
+                {0, 1, EdgeKind::surface}};
+  const CorrespondenceKinds kinds = classify_correspondences(mesh);
+  EXPECT_EQ(kinds.fan, 2u);
+  EXPECT_EQ(kinds.shock, 2u);
+  EXPECT_EQ(kinds.one_to_one, 1u);
+  EXPECT_EQ(kinds.to_merged, 1u);
 }
 
 TEST(SurfaceMesh, BadInputIsRefused) {
