@@ -1,9 +1,9 @@
 #include "algorithms/surface_mesh.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "algorithms/stopwatch.h"
 #include "core/errors.h"
 #include "core/leaf_adjacency.h"
 #include "core/predicates.h"
@@ -42,19 +42,6 @@ std::vector<double> checked_levels(std::vector<double> levels) {
   }
   return levels;
 }
-
-class Stopwatch {
- public:
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return s;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/stopwatch.h"
 #include "core/field.h"
 #include "core/refine.h"
 #include "dim2/merged_regions.h"
@@ -28,9 +29,6 @@ struct SurfaceJob {
   std::size_t max_leaves = std::size_t{1} << 26;
   std::function<void(std::size_t)> progress;
 };
-
-/// The seconds each phase took, in order.
-using PhaseSeconds = std::vector<std::pair<std::string, double>>;
 
 struct SurfaceMesh {
   std::unique_ptr<PointSet<2>> points;  ///< the surface points with their objects

@@ -1,0 +1,337 @@
+#include "algorithms/voronoi_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "core/dominance.h"
+#include "core/errors.h"
+#include "core/predicates.h"
+#include "core/refine.h"
+#include "core/robust_predicates.h"
+#include "core/root.h"
+#include "dim2/delaunay.h"
+#include "dim2/delaunay_faces.h"
+#include "dim2/voronoi_edge.h"
+
+namespace cdf {
+namespace {
+
+/// Leaves with lists up to this long test every pair against all others; longer lists (only
+/// where refinement cannot shorten them) are cut to each pair's triangle apexes first.
+constexpr std::size_t pairwise_limit = 8;
+
+bool lexicographic(const Vec<2>& a, const Vec<2>& b) {
+  return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+}
+
+std::uint64_t key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
+
+/// The distinct sites in input order, each duplicate mapped to the first site at its position.
+struct Distinct {
+  std::vector<Vec<2>> coords;
+  std::vector<std::uint32_t> input_index;  ///< per distinct site
+  std::vector<std::uint32_t> of_input;     ///< per input site, its distinct site
+};
+
+Distinct distinct_sites(std::span<const Vec<2>> sites) {
+  std::vector<std::uint32_t> order(sites.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::uint32_t i, std::uint32_t j) {
+    return sites[i] != sites[j] ? lexicographic(sites[i], sites[j]) : i < j;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> first(sites.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    first[order[k]] =
+        k > 0 && sites[order[k]] == sites[order[k - 1]] ? first[order[k - 1]] : order[k];
+  Distinct d;
+  d.of_input.resize(sites.size());
+  for (std::uint32_t i = 0; i < sites.size(); ++i) {
+    if (first[i] == i) {
+      d.of_input[i] = static_cast<std::uint32_t>(d.coords.size());
+      d.coords.push_back(sites[i]);
+      d.input_index.push_back(i);
+    } else {
+      d.of_input[i] = d.of_input[first[i]];
+    }
+  }
+  return d;
+}
+
+/// Splits a cell while more than `limit` of its candidates may be nearest somewhere in it and
+/// it is not yet much smaller than their spacing or its distance to them (thesis 4.2, step 6a):
+/// below that, splitting no longer separates them (co-circular sites stay together at any
+/// depth), and the leaf's exact test takes over.
+class ManyNearest {
+ public:
+  ManyNearest(const PointSet<2>& points, std::size_t limit) : points_(points), limit_(limit) {}
+  bool operator()(const CellView<2>& c) {
+    if (c.candidates.size() <= limit_) return false;
+    const double side = c.tree.side(c.node.level);
+    if (side * side * (64.0 * 64.0) < c.bounds.dmin2) return false;
+    // Lists this long keep more than `limit` nearest anyway; the cut would cost their length.
+    if (c.candidates.size() > 8 * limit_) return true;
+    nearest_.clear();
+    undominated(points_, c.tree.box(c.node), c.candidates, nearest_, scratch_, limit_ + 1);
+    if (nearest_.size() <= limit_) return false;
+    double spacing2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < nearest_.size(); ++i)
+      for (std::size_t j = i + 1; j < nearest_.size(); ++j)
+        spacing2 = std::min(spacing2, dist2<2>(points_[nearest_[i]], points_[nearest_[j]]));
+    return side * side * (64.0 * 64.0) > spacing2;
+  }
+
+ private:
+  const PointSet<2>& points_;
+  std::size_t limit_;
+  std::vector<PointId> nearest_;
+  std::vector<double> scratch_;
+};
+
+/// The pairs of the field's points that share a Voronoi edge of positive length: in each leaf
+/// over its candidates, outside the root over the sites whose cells may reach it.
+class EdgeSearch {
+ public:
+  EdgeSearch(const Field<2>& field, VoronoiCounts& counts)
+      : field_(field), sites_(field.points().coords()), counts_(counts) {}
+
+  std::vector<std::uint64_t> run() {
+    const Tree<2>& tree = field_.tree();
+    std::vector<PointId> outside;
+    std::vector<bool> taken(sites_.size(), false);
+    const std::uint64_t full = Tree<2>::cells(0);
+    for (const NodeId leaf : tree.leaves()) {
+      const Box<2> box = tree.box(leaf);
+      nearest_.clear();
+      undominated(field_.points(), box, field_.candidates(leaf), nearest_, scratch_);
+      const std::span<const PointId> candidates = nearest_;
+      search(candidates, box, Region::inside);
+      const Node<2>& node = tree.node(leaf);
+      const bool on_root_side = node.anchor[0] == 0 || node.anchor[1] == 0 ||
+                                node.anchor[0] + Tree<2>::cells(node.level) == full ||
+                                node.anchor[1] + Tree<2>::cells(node.level) == full;
+      if (!on_root_side) continue;
+      // A cell reaching outside the root crosses its boundary, inside some leaf along it.
+      for (const PointId p : candidates)
+        if (!taken[index(p)]) {
+          taken[index(p)] = true;
+          outside.push_back(p);
+        }
+    }
+    counts_.outside_sites = outside.size();
+    by_triangulation(outside, tree.box(Tree<2>::root()), Region::outside);
+    std::sort(found_.begin(), found_.end());
+    found_.erase(std::unique(found_.begin(), found_.end()), found_.end());
+    return std::move(found_);
+  }
+
+ private:
+  void search(std::span<const PointId> candidates, const Box<2>& box, Region region) {
+    if (candidates.size() < 2) return;
+    if (candidates.size() > pairwise_limit) {
+      ++counts_.triangulated_leaves;
+      by_triangulation(candidates, box, region);
+      return;
+    }
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      for (std::size_t j = i + 1; j < candidates.size(); ++j) {
+        ++counts_.pair_tests;
+        if (voronoi_edge_meets(sites_, candidates[i], candidates[j], candidates, box, region))
+          found_.push_back(key(index(candidates[i]), index(candidates[j])));
+      }
+  }
+
+  /// Within the region the Voronoi diagram of the list is that of all sites; a pair's edge in it
+  /// is bounded by the circumcentres of its triangles, so their apexes are the only others.
+  void by_triangulation(std::span<const PointId> list, const Box<2>& box, Region region) {
+    for (const DelaunayEdge& e : delaunay_edges(sites_, list)) {
+      ++counts_.pair_tests;
+      const std::span<const PointId> apexes(e.apex.data(), std::size_t(e.apexes));
+      if (voronoi_edge_meets(sites_, e.a, e.b, apexes, box, region))
+        found_.push_back(key(index(e.a), index(e.b)));
+    }
+  }
+
+  const Field<2>& field_;
+  std::span<const Vec<2>> sites_;
+  VoronoiCounts& counts_;
+  std::vector<std::uint64_t> found_;
+  std::vector<PointId> nearest_;
+  std::vector<double> scratch_;
+};
+
+/// Marks the triangles inside holes: those on the right of a boundary segment, and every
+/// triangle reached from them without crossing one.
+std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangles,
+                           std::span<const BoundarySegment> segments) {
+  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> sides;
+  sides.reserve(triangles.size() * 2);
+  constexpr std::uint32_t none = UINT32_MAX;
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      auto [it, fresh] = sides.try_emplace(key(triangles[t][i], triangles[t][(i + 1) % 3]),
+                                           std::array<std::uint32_t, 2>{t, none});
+      if (!fresh) it->second[1] = t;
+    }
+  std::unordered_map<std::uint64_t, bool> boundary;
+  for (const auto& s : segments) boundary[key(s[0], s[1])] = true;
+  std::vector<bool> hole(triangles.size(), false);
+  std::vector<std::uint32_t> stack;
+  for (const auto& s : segments) {
+    const auto it = sides.find(key(s[0], s[1]));
+    if (it == sides.end()) continue;
+    for (const std::uint32_t t : it->second) {
+      if (t == none) continue;
+      // The triangle runs b -> a along the segment a -> b when it lies on the segment's right.
+      const auto& v = triangles[t];
+      for (int i = 0; i < 3; ++i)
+        if (v[i] == s[1] && v[(i + 1) % 3] == s[0] && !hole[t]) {
+          hole[t] = true;
+          stack.push_back(t);
+        }
+    }
+  }
+  while (!stack.empty()) {
+    const std::uint32_t t = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < 3; ++i) {
+      const std::uint64_t k = key(triangles[t][i], triangles[t][(i + 1) % 3]);
+      if (boundary.count(k)) continue;
+      for (const std::uint32_t u : sides[k])
+        if (u != none && !hole[u]) {
+          hole[u] = true;
+          stack.push_back(u);
+        }
+    }
+  }
+  return hole;
+}
+
+void check_segments(std::span<const Vec<2>> coords, std::span<const BoundarySegment> segments) {
+  const auto clash = first_conflicting_segments(coords, segments);
+  if (clash[0] >= 0)
+    throw InputError("segments " + std::to_string(clash[0] + 1) + " and " +
+                     std::to_string(clash[1] + 1) + " cross or overlap: holes may not overlap");
+}
+
+}  // namespace
+
+VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
+  Stopwatch clock;
+  PhaseSeconds seconds;
+  VoronoiCounts counts;
+  Distinct distinct = distinct_sites(input);
+  counts.duplicates = input.size() - distinct.coords.size();
+  if (distinct.coords.size() < 3)
+    throw InputError("needs at least 3 distinct sites, got " +
+                     std::to_string(distinct.coords.size()));
+  std::vector<BoundarySegment> segments;
+  for (const auto& s : job.segments) {
+    if (std::max(s[0], s[1]) >= input.size())
+      throw InputError("a segment refers to site " + std::to_string(std::max(s[0], s[1])) +
+                       ", beyond the " + std::to_string(input.size()) + " sites");
+    segments.push_back({distinct.of_input[s[0]], distinct.of_input[s[1]]});
+    if (segments.back()[0] == segments.back()[1])
+      throw InputError("a segment joins two sites at the same position");
+  }
+  const std::size_t site_count = distinct.coords.size();
+  check_segments(distinct.coords, segments);
+  std::vector<Vec<2>> all = distinct.coords;
+  if (!segments.empty()) {
+    bool collinear = true;
+    for (std::size_t k = 2; k < site_count && collinear; ++k)
+      collinear = orient(all[0], all[1], all[k]) == 0;
+    if (collinear) throw InputError("the sites all lie on one line: there is no hole to keep");
+    std::vector<Vec<2>> ghosts = ghost_points(distinct.coords, segments);
+    // A ghost on a site (or on another ghost) would be a duplicate: it is left out.
+    std::sort(ghosts.begin(), ghosts.end(), lexicographic);
+    ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+    std::vector<Vec<2>> sorted_sites = distinct.coords;
+    std::sort(sorted_sites.begin(), sorted_sites.end(), lexicographic);
+    for (const Vec<2>& g : ghosts)
+      if (!std::binary_search(sorted_sites.begin(), sorted_sites.end(), g, lexicographic))
+        all.push_back(g);
+    counts.ghosts = all.size() - site_count;
+  }
+  auto points = std::make_unique<PointSet<2>>(std::move(all));
+  const Cube<2> root = job.root ? *job.root : default_root(*points, 0.0);
+  const Box<2> root_box = Box<2>::cube(root.lo, root.side);
+  for (std::size_t i = 0; i < points->size(); ++i)
+    if (!root_box.contains((*points)[PointId(i)]))
+      throw InputError(std::string(i < site_count ? "site " : "ghost point ") +
+                       std::to_string(i < site_count ? distinct.input_index[i] : i - site_count) +
+                       " lies outside the root");
+  seconds.emplace_back("sites", clock.lap());
+
+  RefineOptions options;
+  options.min_leaf = std::ldexp(root.side, -Tree<2>::max_depth);
+  options.max_leaves = job.max_leaves;
+  options.progress = job.progress;
+  Field<2> field =
+      refine_root_down(*points, root, options, ManyNearest(*points, job.candidate_limit));
+  seconds.emplace_back("refine", clock.lap());
+
+  std::vector<std::uint64_t> found = EdgeSearch(field, counts).run();
+  seconds.emplace_back("edges", clock.lap());
+
+  std::vector<std::array<std::uint32_t, 2>> graph(found.size());
+  for (std::size_t k = 0; k < found.size(); ++k)
+    graph[k] = {std::uint32_t(found[k] >> 32), std::uint32_t(found[k])};
+  Triangulated faces = delaunay_faces(points->coords(), graph);
+  auto is_site = [&](std::uint32_t v) { return v < site_count; };
+  std::vector<std::uint64_t> edges;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  if (segments.empty()) {
+    edges = std::move(found);
+    for (const auto& d : faces.diagonals) edges.push_back(key(d[0], d[1]));
+    triangles = std::move(faces.triangles);
+  } else {
+    const std::vector<bool> hole = in_holes(faces.triangles, segments);
+    for (std::size_t t = 0; t < faces.triangles.size(); ++t) {
+      const auto& v = faces.triangles[t];
+      if (!is_site(v[0]) || !is_site(v[1]) || !is_site(v[2])) continue;
+      if (hole[t]) {
+        ++counts.hole_triangles;
+        continue;
+      }
+      triangles.push_back(v);
+      for (int i = 0; i < 3; ++i) edges.push_back(key(v[i], v[(i + 1) % 3]));
+    }
+    std::sort(found.begin(), found.end());
+    for (const auto& s : segments) {
+      if (std::binary_search(found.begin(), found.end(), key(s[0], s[1])))
+        edges.push_back(key(s[0], s[1]));
+      else
+        ++counts.missing_segments;
+    }
+  }
+  VoronoiMesh mesh{std::move(points),
+                   site_count,
+                   std::move(distinct.input_index),
+                   std::move(field),
+                   {},
+                   {},
+                   counts,
+                   {}};
+  // Back to input indices; ghosts never appear.
+  auto input_of = [&](std::uint32_t v) { return mesh.input_index[v]; };
+  for (const std::uint64_t k : edges) {
+    const auto a = std::uint32_t(k >> 32), b = std::uint32_t(k);
+    if (!is_site(a) || !is_site(b)) continue;
+    const std::uint32_t i = input_of(a), j = input_of(b);
+    mesh.edges.push_back({std::min(i, j), std::max(i, j)});
+  }
+  std::sort(mesh.edges.begin(), mesh.edges.end());
+  mesh.edges.erase(std::unique(mesh.edges.begin(), mesh.edges.end()), mesh.edges.end());
+  for (const auto& t : triangles)
+    mesh.triangles.push_back({input_of(t[0]), input_of(t[1]), input_of(t[2])});
+  seconds.emplace_back("triangles", clock.lap());
+  mesh.seconds = std::move(seconds);
+  return mesh;
+}
+
+}  // namespace cdf

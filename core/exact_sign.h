@@ -1,0 +1,82 @@
+/// @file
+/// The exact sign of a homogeneous polynomial of doubles, written once as a generic expression:
+/// evaluated first with a forward error bound, and only where the bound cannot certify the sign
+/// again in integers (every double is an integer times a power of two). The predicates of the
+/// Voronoi-dual meshing are built from it; include it from source files only (it brings in
+/// Boost.Multiprecision).
+#pragma once
+
+// GCC 12 reports a false maybe-uninitialized inside Boost.Multiprecision's limb storage.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/multiprecision/cpp_int.hpp>
+#pragma GCC diagnostic pop
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace cdf {
+
+/// A double with a bound on its distance from the exact value of the expression that made it.
+struct Bounded {
+  double value;
+  double error;
+
+  Bounded(double v = 0, double e = 0) : value(v), error(e) {}  // NOLINT: constants and inputs
+};
+
+namespace detail {
+// One rounding of a result r costs at most 2^-53 |r|; 2^-52 leaves room for the rounding of
+// the error terms themselves.
+inline constexpr double rounding = std::numeric_limits<double>::epsilon();
+}  // namespace detail
+
+inline Bounded operator+(const Bounded& a, const Bounded& b) {
+  const double v = a.value + b.value;
+  return {v, a.error + b.error + detail::rounding * std::abs(v)};
+}
+inline Bounded operator-(const Bounded& a, const Bounded& b) {
+  const double v = a.value - b.value;
+  return {v, a.error + b.error + detail::rounding * std::abs(v)};
+}
+inline Bounded operator*(const Bounded& a, const Bounded& b) {
+  const double v = a.value * b.value;
+  return {v, std::abs(a.value) * b.error + std::abs(b.value) * a.error + a.error * b.error +
+                 detail::rounding * std::abs(v)};
+}
+
+/// The sign (+1, 0, -1) of `expression(x)`, exactly, where x are N doubles and the expression
+/// uses only +, - and * on them and on small integer constants.
+/// @pre the polynomial is homogeneous in x (every term of the same degree): the exact stage
+///      scales all inputs by one power of two, which leaves a homogeneous polynomial's sign
+template <std::size_t N, class Expression>
+int exact_sign(const std::array<double, N>& x, Expression expression) {
+  std::array<Bounded, N> bounded{};
+  for (std::size_t i = 0; i < N; ++i) bounded[i] = Bounded(x[i]);
+  const Bounded b = expression(bounded);
+  // Below about 1e-280 the products may have underflowed, where the relative bound fails.
+  const double margin = b.error * (1 + 1e-12);
+  if (std::isfinite(b.value) && std::isfinite(margin) && std::abs(b.value) > 1e-280) {
+    if (b.value > margin) return 1;
+    if (-b.value > margin) return -1;
+  }
+  using Exact = boost::multiprecision::cpp_int;
+  int low = std::numeric_limits<int>::max();
+  for (double v : x) {
+    if (v == 0) continue;
+    int e = 0;
+    std::frexp(v, &e);
+    low = std::min(low, e - 53);
+  }
+  std::array<Exact, N> exact;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (x[i] == 0) continue;
+    int e = 0;
+    const double f = std::frexp(x[i], &e);  // x = f 2^e, 0.5 <= |f| < 1
+    exact[i] = Exact(static_cast<long long>(std::ldexp(f, 53))) << (e - 53 - low);
+  }
+  const Exact v = expression(exact);
+  return v > 0 ? 1 : (v < 0 ? -1 : 0);
+}
+
+}  // namespace cdf

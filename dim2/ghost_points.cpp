@@ -1,0 +1,91 @@
+#include "dim2/ghost_points.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dim2/edge_grid.h"
+#include "dim2/planar_subdivision.h"
+
+namespace cdf {
+namespace {
+
+Box<2> segment_bounds(std::span<const Vec<2>> sites, std::span<const BoundarySegment> segments,
+                      double& mean_length) {
+  Box<2> box{sites[segments[0][0]], sites[segments[0][0]]};
+  mean_length = 0;
+  for (const auto& s : segments) {
+    for (const std::uint32_t v : s) {
+      box.lo = box.lo.cwiseMin(sites[v]);
+      box.hi = box.hi.cwiseMax(sites[v]);
+    }
+    mean_length += (sites[s[1]] - sites[s[0]]).norm();
+  }
+  mean_length /= double(segments.size());
+  return box;
+}
+
+EdgeGrid segment_grid(std::span<const Vec<2>> sites, std::span<const BoundarySegment> segments,
+                      Box<2> bounds, double mean_length) {
+  // Ghost rays reach up to a segment's length past it: the grid covers that margin too.
+  const double margin = 2 * mean_length + (bounds.hi - bounds.lo).maxCoeff();
+  bounds.lo -= Vec<2>::Constant(margin);
+  bounds.hi += Vec<2>::Constant(margin);
+  EdgeGrid grid(bounds, mean_length, segments.size());
+  for (std::uint32_t k = 0; k < segments.size(); ++k)
+    grid.insert(k, sites[segments[k][0]], sites[segments[k][1]]);
+  return grid;
+}
+
+}  // namespace
+
+std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
+                                 std::span<const BoundarySegment> segments) {
+  std::vector<Vec<2>> ghosts;
+  if (segments.empty()) return ghosts;
+  double mean_length = 0;
+  const Box<2> bounds = segment_bounds(sites, segments, mean_length);
+  EdgeGrid grid = segment_grid(sites, segments, bounds, mean_length);
+  for (std::uint32_t k = 0; k < segments.size(); ++k) {
+    const Vec<2>& a = sites[segments[k][0]];
+    const Vec<2>& b = sites[segments[k][1]];
+    const Vec<2> mid = (a + b) / 2, d = b - a;
+    const double length = d.norm();
+    const Vec<2> normal = Vec<2>(d.y(), -d.x()) / length;  // to the right: into the hole
+    double depth = std::sqrt(3.0) / 2 * length;
+    // Halfway to the first boundary the normal meets: ghosts of facing sides stay apart.
+    grid.for_each_near(mid, mid + 2 * depth * normal, [&](std::uint32_t f) {
+      if (f == k) return;
+      const Vec<2>& c = sites[segments[f][0]];
+      const Vec<2> e = sites[segments[f][1]] - c;
+      const double den = normal.x() * e.y() - normal.y() * e.x();
+      if (den == 0) return;
+      const Vec<2> w = c - mid;
+      const double s = (w.x() * e.y() - w.y() * e.x()) / den;
+      const double r = (w.x() * normal.y() - w.y() * normal.x()) / den;
+      if (s > 0 && r >= 0 && r <= 1) depth = std::min(depth, s / 2);
+    });
+    ghosts.push_back(mid + depth * normal);
+  }
+  return ghosts;
+}
+
+std::array<long, 2> first_conflicting_segments(std::span<const Vec<2>> sites,
+                                               std::span<const BoundarySegment> segments) {
+  if (segments.empty()) return {-1, -1};
+  double mean_length = 0;
+  const Box<2> bounds = segment_bounds(sites, segments, mean_length);
+  EdgeGrid grid = segment_grid(sites, segments, bounds, mean_length);
+  for (std::uint32_t k = 0; k < segments.size(); ++k) {
+    const Vec<2>& a = sites[segments[k][0]];
+    const Vec<2>& b = sites[segments[k][1]];
+    long found = -1;
+    grid.for_each_near(a, b, [&](std::uint32_t f) {
+      if (f <= k || found >= 0) return;
+      if (segments_conflict(a, b, sites[segments[f][0]], sites[segments[f][1]])) found = f;
+    });
+    if (found >= 0) return {long(k), found};
+  }
+  return {-1, -1};
+}
+
+}  // namespace cdf
