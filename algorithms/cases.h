@@ -8,6 +8,7 @@
 
 #include "algorithms/field_job.h"
 #include "algorithms/surface_mesh.h"
+#include "algorithms/voronoi_mesh.h"
 #include "core/point_set.h"
 #include "dim2/png_io.h"
 #include "dim2/poly_io.h"
@@ -34,6 +35,16 @@ struct SurfaceCase {
   std::optional<PolyFile> poly;  ///< the segments the surface was sampled from, if any
 };
 
+/// A Voronoi-dual meshing case (thesis 5.2): sites and hole boundaries, the job, and the
+/// boundaries as a .poly file.
+struct VoronoiCase {
+  std::string name;
+  std::string description;
+  VoronoiInput input;
+  VoronoiJob job;
+  PolyFile poly;
+};
+
 /// Names and one-line descriptions of every case, in listing order.
 std::vector<std::pair<std::string, std::string>> list_cases();
 
@@ -45,5 +56,10 @@ bool is_surface_case(const std::string& name);
 std::vector<std::pair<std::string, std::string>> list_surface_cases();
 /// @throw InputError naming the unknown case
 SurfaceCase surface_case(const std::string& name);
+
+bool is_voronoi_case(const std::string& name);
+std::vector<std::pair<std::string, std::string>> list_voronoi_cases();
+/// @throw InputError naming the unknown case
+VoronoiCase voronoi_case(const std::string& name);
 
 }  // namespace cdf

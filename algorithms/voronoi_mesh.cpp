@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <unordered_map>
 
 #include "core/dominance.h"
@@ -219,6 +220,21 @@ void check_segments(std::span<const Vec<2>> coords, std::span<const BoundarySegm
 }
 
 }  // namespace
+
+VoronoiInput with_boundary(std::vector<Vec<2>> sites, const PolyFile& poly) {
+  std::map<std::pair<double, double>, std::uint32_t> at;
+  for (std::uint32_t i = 0; i < sites.size(); ++i) at.try_emplace({sites[i].x(), sites[i].y()}, i);
+  std::vector<std::uint32_t> of_vertex;
+  for (const Vec<2>& v : poly.vertices) {
+    const auto [it, fresh] =
+        at.try_emplace({v.x(), v.y()}, static_cast<std::uint32_t>(sites.size()));
+    if (fresh) sites.push_back(v);
+    of_vertex.push_back(it->second);
+  }
+  VoronoiInput input{std::move(sites), {}};
+  for (const auto& s : poly.segments) input.segments.push_back({of_vertex[s[0]], of_vertex[s[1]]});
+  return input;
+}
 
 VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   Stopwatch clock;

@@ -15,6 +15,7 @@
 #include "algorithms/stopwatch.h"
 #include "core/field.h"
 #include "dim2/ghost_points.h"
+#include "dim2/poly_io.h"
 
 namespace cdf {
 
@@ -50,6 +51,15 @@ struct VoronoiMesh {
   VoronoiCounts counts;
   PhaseSeconds seconds;
 };
+
+/// Sites and oriented boundary segments from a point set and a .poly: a vertex at a site's
+/// position is that site (the first, if several), any other vertex a new site after them. The
+/// .poly's hole points are not needed: the segments' orientation says where the holes are.
+struct VoronoiInput {
+  std::vector<Vec<2>> sites;
+  std::vector<BoundarySegment> segments;
+};
+VoronoiInput with_boundary(std::vector<Vec<2>> sites, const PolyFile& poly);
 
 /// @throw InputError for fewer than 3 distinct sites, segments to missing sites, segments that
 ///        cross or overlap, holes in a set of collinear sites, or sites outside the root

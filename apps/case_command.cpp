@@ -7,7 +7,9 @@
 #include "apps/staged_output.h"
 #include "apps/write_field.h"
 #include "apps/write_surface.h"
+#include "apps/write_voronoi.h"
 #include "core/errors.h"
+#include "core/text_fields.h"
 
 namespace cdf::app {
 namespace {
@@ -33,6 +35,29 @@ int run_surface_case(const std::string& name, const std::string& dir) {
   std::cout << c.name << ": " << result.points->size() << " surface points, "
             << result.mesh.nodes.size() << " nodes, " << result.mesh.polygon_count()
             << " polygons -> " << dir << "\n";
+  return 0;
+}
+
+int run_voronoi_case(const std::string& name, const std::filesystem::path& dir) {
+  VoronoiCase c = voronoi_case(name);
+  Progress progress(c.name);
+  c.job.progress = [&](std::size_t n) { progress(n); };
+  const VoronoiMesh mesh = mesh_voronoi(c.input.sites, c.job);
+  progress.finish(mesh.field.tree().leaf_count());
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
+  write_voronoi(mesh, c.input,
+                {(dir / "edges.csv").string(), (dir / "figure.svg").string(),
+                 (dir / "mesh.vtu").string(), (dir / "stats.json").string(), true});
+  StagedOutput staged;
+  std::ostream& sites = staged.open((dir / "sites.csv").string());
+  sites << "x,y\n";
+  for (const Vec<2>& s : c.input.sites)
+    sites << format_real(s.x()) << ',' << format_real(s.y()) << '\n';
+  write_poly(c.poly, staged.open((dir / "input.poly").string()));
+  staged.commit();
+  std::cout << c.name << ": " << voronoi_summary(mesh) << " -> " << dir.string() << "\n";
   return 0;
 }
 
@@ -63,6 +88,8 @@ int run_case(const std::vector<std::string>& args) {
   }
   if (!vm.count("name")) throw InputError("case: name a case (cdfmesh case --list shows them)");
   if (!vm.count("out")) throw InputError("case: --out DIR is required");
+  if (is_voronoi_case(vm["name"].as<std::string>()))
+    return run_voronoi_case(vm["name"].as<std::string>(), vm["out"].as<std::string>());
   if (is_surface_case(vm["name"].as<std::string>()))
     return run_surface_case(vm["name"].as<std::string>(), vm["out"].as<std::string>());
   FieldCase c = field_case(vm["name"].as<std::string>());

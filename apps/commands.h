@@ -11,6 +11,7 @@ namespace cdf::app {
 int run_field(const std::vector<std::string>& args);
 int run_query(const std::vector<std::string>& args);
 int run_surface(const std::vector<std::string>& args);
+int run_voronoi(const std::vector<std::string>& args);
 int run_case(const std::vector<std::string>& args);
 
 }  // namespace cdf::app

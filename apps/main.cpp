@@ -24,6 +24,7 @@ constexpr const char* help =
     "  field    build the field of a point set and write its leaves (CSV, VTU, SVG)\n"
     "  query    exact nearest squared distance and closest points at a position\n"
     "  surface  surface-oriented meshing of points, segments or an image (thesis 4.1)\n"
+    "  voronoi  exact Delaunay edges of sites by the Voronoi-dual search (thesis 4.2)\n"
     "  case     run a built-in case by name (case --list)\n";
 
 }  // namespace
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     if (command == "field") return cdf::app::run_field(args);
     if (command == "query") return cdf::app::run_query(args);
     if (command == "surface") return cdf::app::run_surface(args);
+    if (command == "voronoi") return cdf::app::run_voronoi(args);
     if (command == "case") return cdf::app::run_case(args);
     std::fprintf(stderr, "cdfmesh: unknown command '%s' (cdfmesh --help lists them)\n",
                  command.c_str());

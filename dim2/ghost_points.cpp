@@ -51,8 +51,10 @@ std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
     const Vec<2> mid = (a + b) / 2, d = b - a;
     const double length = d.norm();
     const Vec<2> normal = Vec<2>(d.y(), -d.x()) / length;  // to the right: into the hole
-    double depth = std::sqrt(3.0) / 2 * length;
-    // Halfway to the first boundary the normal meets: ghosts of facing sides stay apart.
+    const double depth = std::sqrt(3.0) / 2 * length;
+    // Where the boundary across is nearer than twice that, the hole is thin: its own sites
+    // block edges across it, and a ghost would sit inside the segments' circles.
+    bool thin = false;
     grid.for_each_near(mid, mid + 2 * depth * normal, [&](std::uint32_t f) {
       if (f == k) return;
       const Vec<2>& c = sites[segments[f][0]];
@@ -62,9 +64,9 @@ std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
       const Vec<2> w = c - mid;
       const double s = (w.x() * e.y() - w.y() * e.x()) / den;
       const double r = (w.x() * normal.y() - w.y() * normal.x()) / den;
-      if (s > 0 && r >= 0 && r <= 1) depth = std::min(depth, s / 2);
+      thin = thin || (s > 0 && s < 2 * depth && r >= 0 && r <= 1);
     });
-    ghosts.push_back(mid + depth * normal);
+    if (!thin) ghosts.push_back(mid + depth * normal);
   }
   return ghosts;
 }

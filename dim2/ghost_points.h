@@ -18,9 +18,10 @@ using BoundarySegment = std::array<std::uint32_t, 2>;
 
 /// One ghost per segment, on the hole side of its midpoint along the normal, at the apex of the
 /// equilateral triangle over it: outside the segment's diametral circle, so the segment stays
-/// Delaunay wherever the domain's own sites allow it. Where the hole is thinner the ghost sits
-/// halfway to the nearest boundary across it (thesis: "offset to lie just in the hole"; the
-/// thesis offsets the vertices, which at corners puts ghosts inside the segments' circles).
+/// Delaunay wherever the domain's own sites allow it. None where the boundary across the hole
+/// is nearer than twice that depth: there the hole is thin, its far side's sites block edges
+/// across it, and a ghost could only sit inside the segments' circles (the thesis offsets the
+/// vertices "to lie just in the hole", which at corners and at a trailing edge does that).
 std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
                                  std::span<const BoundarySegment> segments);
 

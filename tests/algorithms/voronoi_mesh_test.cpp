@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "algorithms/cases.h"
 #include "core/errors.h"
 #include "tests/dim2/delaunay_oracle.h"
 
@@ -81,6 +85,93 @@ TEST(VoronoiMesh, RefusesBadInput) {
   VoronoiJob missing;
   missing.segments = {{0, 9}};
   EXPECT_THROW(mesh_voronoi(line, missing), InputError);
+}
+
+/// The hole properties: every boundary segment an edge, no triangle inside a hole (right of the
+/// boundary), and the triangles tiling the rest of the hull.
+void expect_holes_kept(const VoronoiInput& input, const VoronoiMesh& mesh, double hole_area) {
+  EXPECT_GT(mesh.counts.ghosts, 0u);
+  EXPECT_EQ(mesh.counts.missing_segments, 0u);
+  for (const auto& s : input.segments)
+    EXPECT_TRUE(std::binary_search(mesh.edges.begin(), mesh.edges.end(),
+                                   std::array{std::min(s[0], s[1]), std::max(s[0], s[1])}))
+        << s[0] << "-" << s[1];
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec<2>&a = input.sites[t[0]], &b = input.sites[t[1]], &c = input.sites[t[2]];
+    area += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
+    // A triangle on a segment lies on its left, the domain side.
+    for (const auto& s : input.segments)
+      for (int i = 0; i < 3; ++i)
+        if (t[i] == s[1] && t[(i + 1) % 3] == s[0]) ADD_FAILURE() << "triangle in a hole";
+  }
+  std::vector<Vec<2>> hull_of(input.sites);
+  const auto all = mesh_voronoi(hull_of, {});
+  double hull = 0;
+  for (const auto& t : all.triangles) {
+    const Vec<2>&a = input.sites[t[0]], &b = input.sites[t[1]], &c = input.sites[t[2]];
+    hull += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
+  }
+  EXPECT_NEAR(area, hull - hole_area, 1e-9 * hull);
+}
+
+double ring_area(const std::vector<Vec<2>>& sites, const std::vector<BoundarySegment>& ring) {
+  double a = 0;
+  for (const auto& s : ring)
+    a += sites[s[0]].x() * sites[s[1]].y() - sites[s[1]].x() * sites[s[0]].y();
+  return std::abs(a) / 2;
+}
+
+TEST(VoronoiMesh, KeepsTheHoleOfTheThesisCase) {
+  const VoronoiCase c = voronoi_case("voronoi-hole");
+  const VoronoiMesh mesh = mesh_voronoi(c.input.sites, c.job);
+  expect_holes_kept(c.input, mesh, ring_area(c.input.sites, c.input.segments));
+  EXPECT_EQ(mesh.counts.hole_triangles, 0u);
+}
+
+TEST(VoronoiMesh, KeepsRandomPolygonalHoles) {
+  // Random sites around a rotated hexagon whose sides are sampled at the sites' spacing.
+  for (const unsigned seed : {1u, 2u, 3u, 4u}) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec<2>> corners;
+    const double turn = u(rng);
+    for (int k = 5; k >= 0; --k)  // clockwise: the domain outside, on the left
+      corners.emplace_back(0.5 + 0.25 * std::cos(turn + k * M_PI / 3),
+                           0.5 + 0.25 * std::sin(turn + k * M_PI / 3));
+    PolyFile poly;
+    for (std::size_t k = 0; k < 6; ++k)
+      for (int i = 0; i < 5; ++i)
+        poly.vertices.push_back(corners[k] + (corners[(k + 1) % 6] - corners[k]) * (i / 5.0));
+    for (std::uint32_t i = 0; i < 30; ++i) poly.segments.push_back({i, (i + 1) % 30});
+    std::vector<Vec<2>> sites;
+    while (sites.size() < 400) {
+      const Vec<2> x(u(rng), u(rng));
+      if ((x - Vec<2>(0.5, 0.5)).norm() > 0.25 + 0.03) sites.push_back(x);
+    }
+    const VoronoiInput input = with_boundary(sites, poly);
+    VoronoiJob job;
+    job.segments = input.segments;
+    const VoronoiMesh mesh = mesh_voronoi(input.sites, job);
+    expect_holes_kept(input, mesh, ring_area(input.sites, input.segments));
+  }
+}
+
+TEST(VoronoiMesh, RecoversTheAirfoilTrailingEdge) {
+  const VoronoiCase c = voronoi_case("naca0012-combined");
+  const VoronoiMesh mesh = mesh_voronoi(c.input.sites, c.job);
+  expect_holes_kept(c.input, mesh, ring_area(c.input.sites, c.input.segments));
+}
+
+TEST(VoronoiMesh, RefusesOverlappingHoles) {
+  PolyFile poly;
+  poly.vertices = {{0.2, 0.2}, {0.2, 0.6}, {0.6, 0.6}, {0.6, 0.2},
+                   {0.4, 0.4}, {0.4, 0.8}, {0.8, 0.8}, {0.8, 0.4}};
+  poly.segments = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}};
+  const VoronoiInput input = with_boundary({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, poly);
+  VoronoiJob job;
+  job.segments = input.segments;
+  EXPECT_THROW(mesh_voronoi(input.sites, job), InputError);
 }
 
 }  // namespace

@@ -1,0 +1,65 @@
+#include <iostream>
+
+#include "algorithms/voronoi_mesh.h"
+#include "apps/command_line.h"
+#include "apps/commands.h"
+#include "apps/write_voronoi.h"
+#include "core/errors.h"
+#include "core/point_io.h"
+#include "core/root.h"
+#include "dim2/poly_io.h"
+
+namespace cdf::app {
+namespace {
+
+constexpr const char* usage =
+    "usage: cdfmesh voronoi --points FILE [--dim 2] [--poly FILE] [--root X0,Y0,SIDE]\n"
+    "                       --out-edges FILE [--out-svg FILE [--svg-quadtree]]\n"
+    "                       [--out-vtu FILE] [--out-stats FILE] [--max-leaves N]\n"
+    "Voronoi-dual meshing (thesis 4.2): the exact Delaunay triangulation of the sites, found\n"
+    "by an adaptive search for Voronoi edges. With --poly, oriented boundary segments (the\n"
+    "domain on their left) make holes, blocked by ghost points; .poly vertices at a site's\n"
+    "position are that site, others are new sites numbered after the points.";
+
+}  // namespace
+
+int run_voronoi(const std::vector<std::string>& args) {
+  po::options_description o("voronoi options");
+  o.add_options()("points", po::value<std::string>()->required(), "sites file")(
+      "dim", po::value<std::string>(), "2 (3D Voronoi edges are not built yet)")(
+      "poly", po::value<std::string>(), "Triangle .poly file of oriented hole boundaries")(
+      "root", po::value<std::string>(), "root square X0,Y0,SIDE (default: around the sites)")(
+      "out-edges", po::value<std::string>()->required(), "Delaunay edges CSV (i,j)")(
+      "out-svg", po::value<std::string>(), "picture of sites, ghosts and edges")(
+      "svg-quadtree", "with --out-svg: draw the quadtree's leaves too")(
+      "out-vtu", po::value<std::string>(), "triangles as a VTK unstructured grid")(
+      "out-stats", po::value<std::string>(), "counts and seconds per phase (JSON)")(
+      "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)");
+  po::variables_map vm;
+  if (!parse(args, o, vm, usage)) return 0;
+  if (get_dim(vm) != 2)
+    throw InputError("--dim 3: Voronoi edges in 3D are not available yet; use --dim 2");
+  VoronoiJob job;
+  if (vm.count("root")) job.root = parse_root<2>(get(vm, "root"));
+  job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+  const PointSet<2> points = read_points_file<2>(get(vm, "points"));
+  std::vector<Vec<2>> sites(points.coords().begin(), points.coords().end());
+  const VoronoiInput input = vm.count("poly")
+                                 ? with_boundary(std::move(sites), read_poly_file(get(vm, "poly")))
+                                 : VoronoiInput{std::move(sites), {}};
+  job.segments = input.segments;
+  Progress progress("voronoi");
+  job.progress = [&](std::size_t n) { progress(n); };
+  const VoronoiMesh mesh = mesh_voronoi(input.sites, job);
+  progress.finish(mesh.field.tree().leaf_count());
+  write_voronoi(mesh, input,
+                {get(vm, "out-edges"), get(vm, "out-svg"), get(vm, "out-vtu"), get(vm, "out-stats"),
+                 vm.count("svg-quadtree") > 0});
+  if (mesh.counts.missing_segments)
+    std::cerr << "cdfmesh voronoi: warning: " << mesh.counts.missing_segments
+              << " boundary segments are no Delaunay edge (sites too near them)\n";
+  std::cout << voronoi_summary(mesh) << " -> " << get(vm, "out-edges") << "\n";
+  return 0;
+}
+
+}  // namespace cdf::app

@@ -1,0 +1,53 @@
+#include "apps/write_voronoi.h"
+
+#include <ostream>
+
+#include "apps/staged_output.h"
+#include "dim2/voronoi_io.h"
+
+namespace cdf::app {
+
+void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const VoronoiPaths& paths) {
+  StagedOutput staged;
+  if (!paths.edges.empty()) write_voronoi_edges(mesh.edges, staged.open(paths.edges));
+  if (!paths.vtu.empty()) write_triangles_vtu(input.sites, mesh.triangles, staged.open(paths.vtu));
+  if (!paths.svg.empty()) {
+    const auto ghosts = mesh.points->coords().subspan(mesh.site_count);
+    const VoronoiPicture picture{input.sites, ghosts, mesh.edges, input.segments,
+                                 paths.svg_quadtree ? &mesh.field : nullptr};
+    write_voronoi_svg(picture, mesh.field.tree().root_box(), staged.open(paths.svg));
+  }
+  if (!paths.stats.empty()) {
+    std::ostream& out = staged.open(paths.stats);
+    const VoronoiCounts& c = mesh.counts;
+    out << "{\n  \"sites\": " << input.sites.size() << ",\n  \"duplicates\": " << c.duplicates
+        << ",\n  \"ghosts\": " << c.ghosts << ",\n  \"leaves\": " << mesh.field.tree().leaf_count()
+        << ",\n  \"pair_tests\": " << c.pair_tests
+        << ",\n  \"triangulated_leaves\": " << c.triangulated_leaves
+        << ",\n  \"outside_sites\": " << c.outside_sites << ",\n  \"edges\": " << mesh.edges.size()
+        << ",\n  \"triangles\": " << mesh.triangles.size()
+        << ",\n  \"boundary_segments\": " << input.segments.size()
+        << ",\n  \"missing_segments\": " << c.missing_segments
+        << ",\n  \"hole_triangles\": " << c.hole_triangles << ",\n  \"seconds\": {";
+    double total = 0;
+    for (std::size_t k = 0; k < mesh.seconds.size(); ++k) {
+      out << (k ? ", " : "") << '"' << mesh.seconds[k].first << "\": " << mesh.seconds[k].second;
+      total += mesh.seconds[k].second;
+    }
+    out << (mesh.seconds.empty() ? "" : ", ") << "\"total\": " << total << "}\n}\n";
+  }
+  staged.commit();
+}
+
+std::string voronoi_summary(const VoronoiMesh& mesh) {
+  std::string s = std::to_string(mesh.site_count) + " sites, " +
+                  std::to_string(mesh.counts.ghosts) + " ghosts, " +
+                  std::to_string(mesh.field.tree().leaf_count()) + " leaves, " +
+                  std::to_string(mesh.edges.size()) + " edges, " +
+                  std::to_string(mesh.triangles.size()) + " triangles";
+  if (mesh.counts.duplicates)
+    s += ", " + std::to_string(mesh.counts.duplicates) + " duplicates merged";
+  return s;
+}
+
+}  // namespace cdf::app

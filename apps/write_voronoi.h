@@ -1,0 +1,24 @@
+/// @file
+/// The files of `cdfmesh voronoi` and of the Voronoi cases, staged so that a failure leaves
+/// none of them behind.
+#pragma once
+
+#include <string>
+
+#include "algorithms/voronoi_mesh.h"
+
+namespace cdf::app {
+
+/// Where to write; an empty path is not written.
+struct VoronoiPaths {
+  std::string edges, svg, vtu, stats;
+  bool svg_quadtree = false;  ///< draw the leaves in the SVG
+};
+
+/// @param input the sites and segments the mesh was made from (input indices)
+void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const VoronoiPaths& paths);
+
+/// The one-line summary both commands print.
+std::string voronoi_summary(const VoronoiMesh& mesh);
+
+}  // namespace cdf::app
