@@ -255,13 +255,13 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
       throw InputError("a segment joins two sites at the same position");
   }
   const std::size_t site_count = distinct.coords.size();
-  check_segments(distinct.coords, segments);
   std::vector<Vec<2>> all = distinct.coords;
   if (!segments.empty()) {
     bool collinear = true;
     for (std::size_t k = 2; k < site_count && collinear; ++k)
       collinear = orient(all[0], all[1], all[k]) == 0;
     if (collinear) throw InputError("the sites all lie on one line: there is no hole to keep");
+    check_segments(distinct.coords, segments);
     std::vector<Vec<2>> ghosts = ghost_points(distinct.coords, segments);
     // A ghost on a site (or on another ghost) would be a duplicate: it is left out.
     std::sort(ghosts.begin(), ghosts.end(), lexicographic);

@@ -47,7 +47,7 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
   std::size_t count = start;
   for (std::size_t c = 0; c < in.size(); ++c) {
     out[count] = in[c];
-    count += mind2_[c] <= b.dmax2;
+    count += within_bound(mind2_[c], b.dmax2);
   }
   out.resize(count);
   return b;
@@ -172,7 +172,7 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
     std::size_t count = 0;
     for (Eigen::Index r = 0; r < k; ++r) {
       kept[count] = in[r];
-      count += mind[r] <= dmax2;
+      count += within_bound(mind[r], dmax2);
     }
     kept.resize(count);
     bounds[c] = {mind.minCoeff(), dmax2};

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -12,6 +13,14 @@
 #include "core/tree.h"
 
 namespace cdf {
+
+/// Whether a point at computed squared distance `mind2` from a cell is one of its candidates:
+/// within the computed bound, the rounding of both included (each is within a few units of
+/// rounding of its exact value), so that no point that can be nearest in the cell is lost to a
+/// last-bit difference (points equidistant from a corner, as co-circular sites are).
+inline bool within_bound(double mind2, double dmax2) {
+  return mind2 <= dmax2 * (1 + 8 * std::numeric_limits<double>::epsilon());
+}
 
 struct CellBounds {
   double dmin2;  ///< exact min over x in the cell and p of |x - p|^2
@@ -22,7 +31,8 @@ struct CellBounds {
 ///
 /// With N subsamples the cell is split into N^D sub-boxes; dmax2 is the maximum over sub-boxes of
 /// each one's loose bound (the minimum over points of the farthest-corner distance); N = 1 is the
-/// loose bound itself. Candidates are exactly the points p with mind2(p, cell) <= dmax2.
+/// loose bound itself. Candidates are exactly the points p with within_bound(mind2(p, cell),
+/// dmax2).
 ///
 /// A cell's result depends only on its box and the point set, provided `in` holds every
 /// candidate of the cell and every minimiser of a sub-box bound; a parent's candidates always do,

@@ -60,7 +60,10 @@ int exact_sign(const std::array<double, N>& x, Expression expression) {
     if (b.value > margin) return 1;
     if (-b.value > margin) return -1;
   }
-  using Exact = boost::multiprecision::cpp_int;
+  // Expression templates off: a generic expression returning `a * b - c * d` would otherwise
+  // return a template that refers to its own dead locals.
+  using Exact = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<>,
+                                              boost::multiprecision::et_off>;
   int low = std::numeric_limits<int>::max();
   for (double v : x) {
     if (v == 0) continue;

@@ -27,6 +27,27 @@ TEST(VoronoiMesh, IsTheDelaunayTriangulationOnRandomAndDegenerateSites) {
     }
 }
 
+TEST(VoronoiMesh, IsDelaunayOnRoundedCoCircularSites) {
+  // Regular polygons and a rotated lattice in doubles: co-circular but for the last bits, so
+  // every decision falls to the exact stage.
+  for (const int n : {40, 97, 400}) {
+    SCOPED_TRACE(n);
+    std::vector<Vec<2>> sites;
+    if (n == 400) {
+      for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j)
+          sites.emplace_back(std::cos(0.5) * i - std::sin(0.5) * j,
+                             std::sin(0.5) * i + std::cos(0.5) * j);
+    } else {
+      for (int k = 0; k < n; ++k)
+        sites.emplace_back(std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n));
+    }
+    const VoronoiMesh mesh = mesh_voronoi(sites, {});
+    test::expect_empty_circles(sites, mesh.triangles);
+    EXPECT_EQ(mesh.edges.size(), 3 * sites.size() - 3 - test::hull_sites(sites));
+  }
+}
+
 TEST(VoronoiMesh, MatchesBoostOnTwentyThousandSites) {
   for (const char* kind : {"uniform", "graded"}) {
     SCOPED_TRACE(kind);

@@ -174,5 +174,41 @@ bad "surface nan point" "not a finite number" $(printf 'x,y\n0,nan\n' > "$work/n
 bad "surface points outside the root" "surface points lie outside the root" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --root 0,0,1)
 bad "surface negative collapse" "--collapse: must not be negative" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --collapse -1)
 
+# Voronoi-dual meshing.
+voronoi() { echo voronoi --out-edges "$work/out.csv" "$@"; }
+if "$cdfmesh" voronoi --points "$work/circle.txt" --out-edges "$work/v.csv" --out-vtu "$work/v.vtu" \
+     --out-svg "$work/v.svg" --svg-quadtree --out-stats "$work/v.json" > /dev/null; then
+  head -1 "$work/v.csv" | grep -qx 'i,j' && pass || fail "voronoi edges header"
+  # 40 co-circular sites: some triangulation of the 40-gon, 2n - 3 edges, n - 2 triangles.
+  [ "$(tail -n +2 "$work/v.csv" | wc -l)" -eq 77 ] && pass || fail "voronoi edges of a co-circular polygon"
+  tail -n +2 "$work/v.csv" | awk -F, '$1 >= $2 { bad = 1 } END { exit bad }' && pass || fail "voronoi edges have i < j"
+  tail -n +2 "$work/v.csv" | sort -t, -k1,1n -k2,2n -c && pass || fail "voronoi edges sorted"
+  grep -q 'NumberOfCells="38"' "$work/v.vtu" && pass || fail "voronoi vtu triangles"
+  grep -q '<rect x=' "$work/v.svg" && pass || fail "voronoi svg quadtree"
+  /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['edges'] == 77" "$work/v.json" && pass || fail "voronoi stats"
+else
+  fail "voronoi run"
+fi
+"$cdfmesh" case voronoi-hole --out "$work/vh" > /dev/null &&
+  "$cdfmesh" voronoi --points "$work/vh/sites.csv" --poly "$work/vh/input.poly" --out-edges "$work/vh2.csv" > /dev/null &&
+  cmp -s "$work/vh/edges.csv" "$work/vh2.csv" && pass || fail "a voronoi case's sites and poly give its edges again"
+/usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['missing_segments'] == 0 and s['ghosts'] > 0" \
+  "$work/vh/stats.json" && pass || fail "voronoi-hole keeps its hole"
+printf '0 0\n1 0\n0 1\n1 0\n' > "$work/dup.txt"
+"$cdfmesh" voronoi --points "$work/dup.txt" --out-edges "$work/dup.csv" | grep -q '1 duplicates merged' &&
+  [ "$(cat "$work/dup.csv" | tr '\n' ' ')" = "i,j 0,1 0,2 1,2 " ] && pass || fail "voronoi merges duplicates"
+printf '0 0\n1 1\n2 2\n3 3\n' > "$work/line.txt"
+printf '3 2 0 0\n1 0 0\n2 1 1\n3 3 3\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n' > "$work/line.poly"
+printf '8 2 0 0\n1 .2 .2\n2 .2 .6\n3 .6 .6\n4 .6 .2\n5 .4 .4\n6 .4 .8\n7 .8 .8\n8 .8 .4\n8 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n0\n' > "$work/overlap.poly"
+bad "voronoi two sites" "at least 3 distinct sites" $(printf '0 0\n1 1\n1 1\n' > "$work/two.txt"; voronoi --points "$work/two.txt")
+bad "voronoi nan" "not a finite number" $(voronoi --points "$work/nan.txt")
+bad "voronoi collinear with a hole" "all lie on one line" $(voronoi --points "$work/line.txt" --poly "$work/line.poly")
+bad "voronoi overlapping holes" "holes may not overlap" $(voronoi --points "$work/p2.txt" --poly "$work/overlap.poly")
+bad "voronoi 3D" "--dim 3" $(voronoi --points "$work/p3.txt" --dim 3)
+bad "voronoi outside the root" "lies outside the root" $(voronoi --points "$work/p2.txt" --root 0,0,0.5)
+bad "voronoi needs --out-edges" "out-edges" voronoi --points "$work/p2.txt"
+bad "voronoi bad poly" "missing.poly:5" $(voronoi --points "$work/p2.txt" --poly "$work/missing.poly")
+bad "voronoi svg in a missing directory" "cannot" $(voronoi --points "$work/p2.txt" --out-svg "$work/nowhere/v.svg")
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

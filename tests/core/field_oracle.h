@@ -69,7 +69,7 @@ BruteCell<D> brute_cell(const PointSet<D>& points, const Tree<D>& tree, const No
     out.loose = std::min(out.loose, farthest_corner2(p, box.lo, box.hi));
   }
   for (std::size_t k = 0; k < points.size(); ++k)
-    if (nearest2(points[PointId(k)], box.lo, box.hi) <= out.dmax2)
+    if (within_bound(nearest2(points[PointId(k)], box.lo, box.hi), out.dmax2))
       out.candidates.push_back(PointId(k));
   return out;
 }

@@ -183,4 +183,18 @@ inline void expect_delaunay(const std::vector<Vec<2>>& sites, const std::vector<
       << "not a triangulation";
 }
 
+/// For sites Boost cannot take (not integers): the triangles are counter-clockwise, as many as a
+/// triangulation of the hull has, and no site lies strictly inside any circumcircle (exact).
+inline void expect_empty_circles(const std::vector<Vec<2>>& sites,
+                                 const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  EXPECT_EQ(triangles.size(), 2 * sites.size() - 2 - hull_sites(sites));
+  std::size_t inside = 0;
+  for (const auto& t : triangles) {
+    ASSERT_GT(orient(sites[t[0]], sites[t[1]], sites[t[2]]), 0);
+    for (const Vec<2>& x : sites)
+      inside += lifted_sign<2>({sites[t[0]], sites[t[1]], sites[t[2]]}, x) > 0;
+  }
+  EXPECT_EQ(inside, 0u) << "sites inside circumcircles";
+}
+
 }  // namespace cdf::test
