@@ -18,3 +18,13 @@ target_include_directories(cdf_distance_bench PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(cdf_surface_bench algorithms/surface_bench.cpp)
 target_link_libraries(cdf_surface_bench PRIVATE cdf::algorithms benchmark::benchmark cdf_warnings)
 target_include_directories(cdf_surface_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
+# CGAL (Debian's libcgal-dev, header-only) joins the comparison where it is installed.
+find_package(CGAL QUIET)
+add_executable(cdf_voronoi_bench algorithms/voronoi_bench.cpp)
+target_link_libraries(cdf_voronoi_bench PRIVATE cdf::algorithms benchmark::benchmark cdf_warnings)
+target_include_directories(cdf_voronoi_bench PRIVATE ${PROJECT_SOURCE_DIR})
+if(CGAL_FOUND)
+  target_compile_definitions(cdf_voronoi_bench PRIVATE CDF_HAVE_CGAL)
+  target_link_libraries(cdf_voronoi_bench PRIVATE CGAL::CGAL)
+endif()

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <set>
 
 #include "core/errors.h"
 
@@ -82,6 +84,66 @@ PointSet<2> naca4_points(const std::string& digits, int n) {
     pts.push_back(surface(x, -1));
   }
   return PointSet<2>(std::move(pts));
+}
+
+std::vector<Vec<2>> delaunay_sites(const std::string& kind, int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, 1);
+  const double scale = 1 << 20;
+  std::set<std::pair<long, long>> seen;
+  std::vector<Vec<2>> out;
+  auto add = [&](double x, double y) {
+    const long ix = std::clamp(long(x * scale), 0L, long(scale) - 1);
+    const long iy = std::clamp(long(y * scale), 0L, long(scale) - 1);
+    if (seen.insert({ix, iy}).second) out.emplace_back(double(ix), double(iy));
+  };
+  if (kind == "pairs") {
+    // Pairs one unit apart on a grid of 2^30: Voronoi edges 2^-30 of the extent long, below
+    // the quadtree's deepest level.
+    std::uniform_int_distribution<long> coord(0, (1L << 30) - 2);
+    for (int k = 0; int(out.size()) < n; ++k) {
+      const long x = coord(rng), y = coord(rng);
+      out.emplace_back(double(x), double(y));
+      out.emplace_back(double(x + (k % 2)), double(y + 1 - (k % 2)));
+    }
+    return out;
+  }
+  if (kind == "circle") {
+    // All 324 integer points of the circle of radius 5 * 13 * 17 * 29: co-circular, one
+    // Voronoi vertex shared by every cell (n is ignored).
+    const long r = 5 * 13 * 17 * 29, c = 1 << 19;
+    for (long x = -r; x <= r; ++x) {
+      const auto y = long(std::llround(std::sqrt(double(r * r - x * x))));
+      if (x * x + y * y != r * r) continue;
+      out.emplace_back(double(c + x), double(c + y));
+      if (y != 0) out.emplace_back(double(c + x), double(c - y));
+    }
+    return out;
+  }
+  if (kind == "lattice") {
+    const int m = std::max(2, int(std::sqrt(double(n))));
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) add((i + 0.5) / m, (j + 0.5) / m);
+    return out;
+  }
+  if (kind != "uniform" && kind != "clustered" && kind != "graded")
+    throw InputError("sites: no kind '" + kind +
+                     "' (uniform, clustered, graded, pairs, circle, lattice)");
+  std::vector<Vec<2>> centres(5);
+  for (auto& c : centres) c = {0.2 + 0.6 * u(rng), 0.2 + 0.6 * u(rng)};
+  for (int k = 0; int(out.size()) < n && k < 20 * n; ++k) {
+    if (kind == "uniform") {
+      add(u(rng), u(rng));
+    } else if (kind == "clustered") {
+      const Vec<2>& c = centres[k % 5];
+      add(c.x() + 0.03 * g(rng), c.y() + 0.03 * g(rng));
+    } else {
+      const double x = u(rng), side = u(rng) < 0.5 ? -1 : 1;
+      add(x, 0.5 + 0.3 * std::sin(6 * x) + side * 1e-5 * std::pow(1.3, 40 * u(rng)));
+    }
+  }
+  return out;
 }
 
 }  // namespace cdf

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/point_set.h"
 
@@ -29,5 +30,14 @@ PointSet<2> rectangle_points(const Vec<2>& lo, const Vec<2>& hi, double spacing)
 /// @pre n >= 4; digits such as "0012"
 /// @throw InputError for digits that are not four decimal digits, or a zero thickness
 PointSet<2> naca4_points(const std::string& digits, int n);
+
+/// Benchmark and test sites for Delaunay triangulations, on the integer grid [0, 2^20)^2 so that
+/// integer-only oracles (Boost.Polygon) take them: `kind` is "uniform"; "clustered" about five
+/// centres; "graded" towards the curve y = 0.5 + 0.3 sin(6x), offsets growing geometrically
+/// from 1e-5 to 0.04 (a CFD-like grading); "pairs", sites one unit apart on a grid of 2^30, whose
+/// Voronoi edges are shorter than the quadtree's deepest leaf; "circle", all 324 grid points of
+/// one circle (co-circular; n ignored); "lattice", a square lattice of about n sites.
+/// @throw InputError for another kind
+std::vector<Vec<2>> delaunay_sites(const std::string& kind, int n, unsigned seed);
 
 }  // namespace cdf

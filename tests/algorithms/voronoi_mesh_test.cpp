@@ -7,6 +7,7 @@
 
 #include "algorithms/cases.h"
 #include "core/errors.h"
+#include "dim2/generators.h"
 #include "tests/dim2/delaunay_oracle.h"
 
 namespace cdf {
@@ -20,7 +21,7 @@ TEST(VoronoiMesh, IsTheDelaunayTriangulationOnRandomAndDegenerateSites) {
   for (const char* kind : {"uniform", "clustered", "graded", "pairs", "circle", "lattice"})
     for (const int n : {3, 4, 10, 100, 2000}) {
       SCOPED_TRACE(std::string(kind) + " " + std::to_string(n));
-      const auto sites = test::grid_sites(kind, n, 11u + unsigned(n));
+      const auto sites = delaunay_sites(kind, n, 11u + unsigned(n));
       const VoronoiMesh mesh = mesh_voronoi(sites, {});
       test::expect_delaunay(sites, edges_of(mesh));
       EXPECT_EQ(mesh.counts.duplicates, 0u);
@@ -51,7 +52,7 @@ TEST(VoronoiMesh, IsDelaunayOnRoundedCoCircularSites) {
 TEST(VoronoiMesh, MatchesBoostOnTwentyThousandSites) {
   for (const char* kind : {"uniform", "graded"}) {
     SCOPED_TRACE(kind);
-    const auto sites = test::grid_sites(kind, 20000, 5);
+    const auto sites = delaunay_sites(kind, 20000, 5);
     test::expect_delaunay(sites, edges_of(mesh_voronoi(sites, {})));
   }
 }
@@ -60,7 +61,7 @@ TEST(VoronoiMesh, FindsTheEdgesOutsideATightRoot) {
   // The root is the sites' bounding square: every Voronoi edge between hull sites whose
   // circumcentres lie outside it is found all the same (thesis Fig. 5.23 lost them).
   for (const unsigned seed : {1u, 2u, 3u}) {
-    const auto sites = test::grid_sites("uniform", 200, seed);
+    const auto sites = delaunay_sites("uniform", 200, seed);
     Box<2> box{sites[0], sites[0]};
     for (const auto& s : sites) box = {box.lo.cwiseMin(s), box.hi.cwiseMax(s)};
     VoronoiJob job;
@@ -72,7 +73,7 @@ TEST(VoronoiMesh, FindsTheEdgesOutsideATightRoot) {
 }
 
 TEST(VoronoiMesh, TrianglesCoverTheHullCounterClockwise) {
-  const auto sites = test::grid_sites("lattice", 400, 1);
+  const auto sites = delaunay_sites("lattice", 400, 1);
   const VoronoiMesh mesh = mesh_voronoi(sites, {});
   EXPECT_EQ(mesh.triangles.size(), 2 * sites.size() - 2 - test::hull_sites(sites));
   for (const auto& t : mesh.triangles) EXPECT_GT(orient(sites[t[0]], sites[t[1]], sites[t[2]]), 0);

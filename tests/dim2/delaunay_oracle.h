@@ -1,14 +1,12 @@
 /// @file
-/// The independent oracle of the Voronoi-dual tests: Boost.Polygon's construct_voronoi on
-/// integer sites, with its merging of nearby Voronoi vertices switched off, so that every pair
-/// sharing a Voronoi edge is an edge (co-circular sites add edges of zero length).
+/// The checks of the Voronoi-dual tests against the oracle (boost_delaunay.h) and, for sites
+/// that are not integers, against the empty-circle property.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
-#include <boost/polygon/voronoi.hpp>
 #include <cstdint>
 #include <map>
 #include <random>
@@ -17,127 +15,9 @@
 
 #include "core/robust_predicates.h"
 #include "core/types.h"
+#include "tests/dim2/boost_delaunay.h"
 
 namespace cdf::test {
-
-using Edge = std::array<std::uint32_t, 2>;
-
-/// Boost's traits with vertex merging off: its topology is exact for integer input.
-struct ExactVoronoiTraits {
-  using coordinate_type = double;
-  using cell_type = boost::polygon::voronoi_cell<double>;
-  using vertex_type = boost::polygon::voronoi_vertex<double>;
-  using edge_type = boost::polygon::voronoi_edge<double>;
-  struct vertex_equality_predicate_type {
-    bool operator()(const vertex_type&, const vertex_type&) const { return false; }
-  };
-};
-
-/// What the oracle says of the sites' Delaunay edges, i < j.
-struct OracleEdges {
-  std::vector<Edge> voronoi;   ///< pairs whose Voronoi cells share an edge of positive length
-  std::vector<Edge> optional;  ///< other pairs around a Voronoi vertex of four or more cells
-};
-
-/// @pre the sites have integer coordinates of magnitude below 2^31 and are distinct
-inline OracleEdges boost_delaunay_edges(const std::vector<Vec<2>>& sites) {
-  std::vector<boost::polygon::point_data<int>> points;
-  for (const auto& s : sites) points.emplace_back(int(s.x()), int(s.y()));
-  boost::polygon::voronoi_diagram<double, ExactVoronoiTraits> vd;
-  boost::polygon::construct_voronoi(points.begin(), points.end(), &vd);
-  // Co-circular sites give Voronoi vertices at one position joined by edges of zero length
-  // (decided exactly: the sites of the triangles on both sides are co-circular). Those edges
-  // are optional, as is every other pair around the vertices they join.
-  std::map<const void*, const void*> parent;
-  auto find = [&](const void* v) {
-    while (parent.count(v) && parent[v] != v) v = parent[v];
-    return v;
-  };
-  std::set<Edge> edges;
-  auto site = [&](const auto* edge) { return sites[edge->cell()->source_index()]; };
-  for (const auto& e : vd.edges()) {
-    const auto i = std::uint32_t(e.cell()->source_index());
-    const auto j = std::uint32_t(e.twin()->cell()->source_index());
-    const bool zero = e.vertex0() && e.vertex1() &&
-                      lifted_sign<2>({site(&e), site(e.twin()), site(e.next()->twin())},
-                                     site(e.prev()->twin())) == 0;
-    if (zero)
-      parent[find(e.vertex0())] = find(e.vertex1());
-    else
-      edges.insert({std::min(i, j), std::max(i, j)});
-  }
-  std::map<const void*, std::set<std::uint32_t>> around;
-  for (const auto& e : vd.edges())
-    if (e.vertex0()) around[find(e.vertex0())].insert(std::uint32_t(e.cell()->source_index()));
-  std::set<Edge> optional;
-  for (const auto& [at, cells] : around) {
-    if (cells.size() < 4) continue;
-    for (auto a = cells.begin(); a != cells.end(); ++a)
-      for (auto b = std::next(a); b != cells.end(); ++b)
-        if (!edges.count({*a, *b})) optional.insert({*a, *b});
-  }
-  return {{edges.begin(), edges.end()}, {optional.begin(), optional.end()}};
-}
-
-/// Sites on the integer grid [0, 2^20)^2: `kind` uniform, close pairs on a finer grid ("pairs"),
-/// clustered about five centres, graded towards the curve y = 0.3 sin(x) + 0.5 (spacing growing
-/// geometrically away from it), or a square lattice (co-circular everywhere).
-inline std::vector<Vec<2>> grid_sites(const std::string& kind, int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::normal_distribution<double> g(0, 1);
-  const double scale = 1 << 20;
-  std::set<std::pair<long, long>> seen;
-  std::vector<Vec<2>> out;
-  auto add = [&](double x, double y) {
-    const long ix = std::clamp(long(x * scale), 0L, long(scale) - 1);
-    const long iy = std::clamp(long(y * scale), 0L, long(scale) - 1);
-    if (seen.insert({ix, iy}).second) out.emplace_back(double(ix), double(iy));
-  };
-  if (kind == "pairs") {
-    // Pairs one unit apart on a grid of 2^30: Voronoi edges 2^-30 of the extent long, below
-    // the quadtree's deepest level.
-    std::uniform_int_distribution<long> coord(0, (1L << 30) - 2);
-    for (int k = 0; int(out.size()) < n; ++k) {
-      const long x = coord(rng), y = coord(rng);
-      out.emplace_back(double(x), double(y));
-      out.emplace_back(double(x + (k % 2)), double(y + 1 - (k % 2)));
-    }
-    return out;
-  }
-  if (kind == "circle") {
-    // All 324 integer points of the circle of radius 5 * 13 * 17 * 29: co-circular, one
-    // Voronoi vertex shared by every cell (n is ignored).
-    const long r = 5 * 13 * 17 * 29, c = 1 << 19;
-    for (long x = -r; x <= r; ++x) {
-      const auto y = long(std::llround(std::sqrt(double(r * r - x * x))));
-      if (x * x + y * y != r * r) continue;
-      out.emplace_back(double(c + x), double(c + y));
-      if (y != 0) out.emplace_back(double(c + x), double(c - y));
-    }
-    return out;
-  }
-  if (kind == "lattice") {
-    const int m = std::max(2, int(std::sqrt(double(n))));
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < m; ++j) add((i + 0.5) / m, (j + 0.5) / m);
-    return out;
-  }
-  std::vector<Vec<2>> centres(5);
-  for (auto& c : centres) c = {0.2 + 0.6 * u(rng), 0.2 + 0.6 * u(rng)};
-  for (int k = 0; int(out.size()) < n && k < 20 * n; ++k) {
-    if (kind == "uniform") {
-      add(u(rng), u(rng));
-    } else if (kind == "clustered") {
-      const Vec<2>& c = centres[k % 5];
-      add(c.x() + 0.03 * g(rng), c.y() + 0.03 * g(rng));
-    } else {
-      const double x = u(rng), side = u(rng) < 0.5 ? -1 : 1;
-      add(x, 0.5 + 0.3 * std::sin(6 * x) + side * 1e-5 * std::pow(1.3, 40 * u(rng)));
-    }
-  }
-  return out;
-}
 
 /// Sites on the convex hull, collinear ones included: a triangulation has 3n - 3 - h edges.
 /// @pre the sites do not all lie on one line

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dim2/generators.h"
 #include "tests/dim2/delaunay_oracle.h"
 
 namespace cdf {
@@ -19,7 +20,7 @@ TEST(Delaunay, MatchesBoostOnRandomAndDegenerateSites) {
   for (const char* kind : {"uniform", "clustered", "graded", "pairs", "circle", "lattice"})
     for (const int n : {3, 4, 10, 300, 3000}) {
       SCOPED_TRACE(std::string(kind) + " " + std::to_string(n));
-      const auto sites = test::grid_sites(kind, n, 7u + unsigned(n));
+      const auto sites = delaunay_sites(kind, n, 7u + unsigned(n));
       test::expect_delaunay(sites, edges_of(sites));
     }
 }
