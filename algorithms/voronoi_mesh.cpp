@@ -31,7 +31,8 @@ std::uint64_t key(std::uint32_t a, std::uint32_t b) {
   return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
 }
 
-/// The distinct sites in input order, each duplicate mapped to the first site at its position.
+/// The distinct sites (along the Morton curve), each duplicate mapped to the first input site at
+/// its position.
 struct Distinct {
   std::vector<Vec<2>> coords;
   std::vector<std::uint32_t> input_index;  ///< per distinct site
@@ -39,95 +40,126 @@ struct Distinct {
 };
 
 Distinct distinct_sites(std::span<const Vec<2>> sites) {
-  std::vector<std::uint32_t> order(sites.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto less = [&](std::uint32_t i, std::uint32_t j) {
-    return sites[i] != sites[j] ? lexicographic(sites[i], sites[j]) : i < j;
-  };
-  std::sort(order.begin(), order.end(), less);
-  std::vector<std::uint32_t> first(sites.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    first[order[k]] =
-        k > 0 && sites[order[k]] == sites[order[k - 1]] ? first[order[k - 1]] : order[k];
+  // Numbered along the Morton curve of their positions, sites near in the plane are near in
+  // memory for every phase that follows; one sort by curve, position and index also brings
+  // each run of duplicates together, the first input index leading.
+  Box<2> box{sites[0], sites[0]};
+  for (const Vec<2>& x : sites) box = {box.lo.cwiseMin(x), box.hi.cwiseMax(x)};
+  const double top = std::ldexp(1.0, 31) - 1;
+  const double scale = (top + 1) / std::max((box.hi - box.lo).maxCoeff(), 1e-300);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> curve(sites.size());
+  for (std::uint32_t i = 0; i < sites.size(); ++i) {
+    const Vec<2> t = ((sites[i] - box.lo) * scale).cwiseMin(top);
+    curve[i] = {morton_key<2>({std::uint32_t(t.x()), std::uint32_t(t.y())}), i};
+  }
+  std::sort(curve.begin(), curve.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    const Vec<2>&x = sites[a.second], &y = sites[b.second];
+    return x != y ? lexicographic(x, y) : a.second < b.second;
+  });
   Distinct d;
   d.of_input.resize(sites.size());
-  for (std::uint32_t i = 0; i < sites.size(); ++i) {
-    if (first[i] == i) {
-      d.of_input[i] = static_cast<std::uint32_t>(d.coords.size());
-      d.coords.push_back(sites[i]);
-      d.input_index.push_back(i);
-    } else {
-      d.of_input[i] = d.of_input[first[i]];
+  for (std::size_t k = 0; k < curve.size(); ++k) {
+    const std::uint32_t i = curve[k].second;
+    if (k > 0 && sites[i] == sites[curve[k - 1].second]) {
+      d.of_input[i] = d.of_input[curve[k - 1].second];
+      continue;
     }
+    d.of_input[i] = static_cast<std::uint32_t>(d.coords.size());
+    d.coords.push_back(sites[i]);
+    d.input_index.push_back(i);
   }
   return d;
 }
 
-/// Splits a cell while more than `limit` of its candidates may be nearest somewhere in it and
-/// it is not yet much smaller than their spacing or its distance to them (thesis 4.2, step 6a):
-/// below that, splitting no longer separates them (co-circular sites stay together at any
-/// depth), and the leaf's exact test takes over.
-class ManyNearest {
+/// The edges found so far, as keys in one open-addressed table (key 0, the pair 0-0, never
+/// occurs): the search skips a pair it has already found in a neighbouring leaf. A pair's slots
+/// follow its lower site, so that leaves visited along the Morton curve, whose sites are
+/// numbered along it too, touch nearby slots.
+class EdgeSet {
  public:
-  ManyNearest(const PointSet<2>& points, std::size_t limit) : points_(points), limit_(limit) {}
-  bool operator()(const CellView<2>& c) {
-    if (c.candidates.size() <= limit_) return false;
-    const double side = c.tree.side(c.node.level);
-    if (side * side * (64.0 * 64.0) < c.bounds.dmin2) return false;
-    // Lists this long keep more than `limit` nearest anyway; the cut would cost their length.
-    if (c.candidates.size() > 8 * limit_) return true;
-    nearest_.clear();
-    undominated(points_, c.tree.box(c.node), c.candidates, nearest_, scratch_, limit_ + 1);
-    if (nearest_.size() <= limit_) return false;
-    double spacing2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < nearest_.size(); ++i)
-      for (std::size_t j = i + 1; j < nearest_.size(); ++j)
-        spacing2 = std::min(spacing2, dist2<2>(points_[nearest_[i]], points_[nearest_[j]]));
-    return side * side * (64.0 * 64.0) > spacing2;
+  explicit EdgeSet(std::size_t sites) {
+    std::size_t capacity = 16;
+    while (capacity < 8 * sites) capacity *= 2;
+    slots_.assign(capacity, 0);
+  }
+  bool contains(std::uint64_t k) const {
+    for (std::size_t i = slot(k);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i] == k) return true;
+      if (slots_[i] == 0) return false;
+    }
+  }
+  void insert(std::uint64_t k) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    std::size_t i = slot(k);
+    while (slots_[i] != 0 && slots_[i] != k) i = (i + 1) & (slots_.size() - 1);
+    size_ += slots_[i] == 0;
+    slots_[i] = k;
+  }
+  /// The keys, ascending.
+  std::vector<std::uint64_t> sorted() const {
+    std::vector<std::uint64_t> out;
+    out.reserve(size_);
+    for (const std::uint64_t k : slots_)
+      if (k != 0) out.push_back(k);
+    std::sort(out.begin(), out.end());
+    return out;
   }
 
  private:
-  const PointSet<2>& points_;
-  std::size_t limit_;
-  std::vector<PointId> nearest_;
-  std::vector<double> scratch_;
+  std::size_t slot(std::uint64_t k) const {
+    // Eight slots per lower site (it has three edges to higher ones on average), picked by b.
+    const std::uint64_t a = k >> 32, b = k & 0xffffffffu;
+    return std::size_t((a << 3) | ((b * 0x9E3779B1u) >> 29 & 7)) & (slots_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::uint64_t> old(slots_.size() * 2, 0);
+    old.swap(slots_);
+    size_ = 0;
+    for (const std::uint64_t k : old)
+      if (k != 0) insert(k);
+  }
+  std::vector<std::uint64_t> slots_;
+  std::size_t size_ = 0;
 };
 
-/// The pairs of the field's points that share a Voronoi edge of positive length: in each leaf
-/// over its candidates, outside the root over the sites whose cells may reach it.
+/// The pairs of sites that share a Voronoi edge of positive length: in each leaf over its
+/// candidates, outside the root over the sites whose cells may reach it.
 class EdgeSearch {
  public:
-  EdgeSearch(const Field<2>& field, VoronoiCounts& counts)
-      : field_(field), sites_(field.points().coords()), counts_(counts) {}
+  EdgeSearch(const PointSet<2>& points, VoronoiCounts& counts)
+      : points_(points),
+        sites_(points.coords()),
+        counts_(counts),
+        taken_(points.size(), false),
+        found_(points.size()) {}
 
-  std::vector<std::uint64_t> run() {
-    const Tree<2>& tree = field_.tree();
-    std::vector<PointId> outside;
-    std::vector<bool> taken(sites_.size(), false);
-    const std::uint64_t full = Tree<2>::cells(0);
-    for (const NodeId leaf : tree.leaves()) {
-      const Box<2> box = tree.box(leaf);
+  /// Decides the pairs of a leaf. `nearest` is its cut candidate list if already made.
+  void leaf(const Node<2>& node, const Box<2>& box, std::span<const PointId> candidates,
+            const std::vector<PointId>* nearest) {
+    if (!nearest) {
       nearest_.clear();
-      undominated(field_.points(), box, field_.candidates(leaf), nearest_, scratch_);
-      const std::span<const PointId> candidates = nearest_;
-      search(candidates, box, Region::inside);
-      const Node<2>& node = tree.node(leaf);
-      const bool on_root_side = node.anchor[0] == 0 || node.anchor[1] == 0 ||
-                                node.anchor[0] + Tree<2>::cells(node.level) == full ||
-                                node.anchor[1] + Tree<2>::cells(node.level) == full;
-      if (!on_root_side) continue;
-      // A cell reaching outside the root crosses its boundary, inside some leaf along it.
-      for (const PointId p : candidates)
-        if (!taken[index(p)]) {
-          taken[index(p)] = true;
-          outside.push_back(p);
-        }
+      cut_.cut(points_, box, candidates, nearest_);
+      nearest = &nearest_;
     }
-    counts_.outside_sites = outside.size();
-    by_triangulation(outside, tree.box(Tree<2>::root()), Region::outside);
-    std::sort(found_.begin(), found_.end());
-    found_.erase(std::unique(found_.begin(), found_.end()), found_.end());
-    return std::move(found_);
+    search(*nearest, box, Region::inside);
+    const std::uint64_t full = Tree<2>::cells(0), cells = Tree<2>::cells(node.level);
+    const bool on_root_side = node.anchor[0] == 0 || node.anchor[1] == 0 ||
+                              node.anchor[0] + cells == full || node.anchor[1] + cells == full;
+    if (!on_root_side) return;
+    // A cell reaching outside the root crosses its boundary, inside some leaf along it.
+    for (const PointId p : *nearest)
+      if (!taken_[index(p)]) {
+        taken_[index(p)] = true;
+        outside_.push_back(p);
+      }
+  }
+
+  /// Decides the pairs outside the root; the edges found, as sorted keys.
+  std::vector<std::uint64_t> finish(const Box<2>& root) {
+    counts_.outside_sites = outside_.size();
+    by_triangulation(outside_, root, Region::outside);
+    return found_.sorted();
   }
 
  private:
@@ -140,9 +172,11 @@ class EdgeSearch {
     }
     for (std::size_t i = 0; i < candidates.size(); ++i)
       for (std::size_t j = i + 1; j < candidates.size(); ++j) {
+        const std::uint64_t k = key(index(candidates[i]), index(candidates[j]));
+        if (found_.contains(k)) continue;
         ++counts_.pair_tests;
         if (voronoi_edge_meets(sites_, candidates[i], candidates[j], candidates, box, region))
-          found_.push_back(key(index(candidates[i]), index(candidates[j])));
+          found_.insert(k);
       }
   }
 
@@ -150,19 +184,61 @@ class EdgeSearch {
   /// is bounded by the circumcentres of its triangles, so their apexes are the only others.
   void by_triangulation(std::span<const PointId> list, const Box<2>& box, Region region) {
     for (const DelaunayEdge& e : delaunay_edges(sites_, list)) {
+      const std::uint64_t k = key(index(e.a), index(e.b));
+      if (found_.contains(k)) continue;
       ++counts_.pair_tests;
       const std::span<const PointId> apexes(e.apex.data(), std::size_t(e.apexes));
-      if (voronoi_edge_meets(sites_, e.a, e.b, apexes, box, region))
-        found_.push_back(key(index(e.a), index(e.b)));
+      if (voronoi_edge_meets(sites_, e.a, e.b, apexes, box, region)) found_.insert(k);
     }
   }
 
-  const Field<2>& field_;
+  const PointSet<2>& points_;
   std::span<const Vec<2>> sites_;
   VoronoiCounts& counts_;
-  std::vector<std::uint64_t> found_;
+  std::vector<bool> taken_;
+  std::vector<PointId> outside_;
+  EdgeSet found_;
   std::vector<PointId> nearest_;
-  std::vector<double> scratch_;
+  Undominated<2> cut_;
+};
+
+/// Splits a cell while more than `limit` of its candidates may be nearest somewhere in it and
+/// it is not yet much smaller than their spacing or its distance to them (thesis 4.2, step 6a):
+/// below that, splitting no longer separates them (co-circular sites stay together at any
+/// depth), and the leaf's exact test takes over. A cell left unsplit is searched at once, with
+/// the list its decision cut (thesis: refinement "terminating whenever an edge is known").
+class SearchAsRefined {
+ public:
+  SearchAsRefined(const PointSet<2>& points, std::size_t limit, EdgeSearch& search)
+      : points_(points), limit_(limit), search_(search) {}
+  bool operator()(const CellView<2>& c) {
+    const Box<2> box = c.tree.box(c.node);
+    const double side = c.tree.side(c.node.level);
+    if (c.candidates.size() <= limit_ || side * side * (64.0 * 64.0) < c.bounds.dmin2)
+      return leaf(c, box, nullptr);
+    // Lists this long keep more than `limit` nearest anyway; the cut would cost their length.
+    if (c.candidates.size() > 8 * limit_) return true;
+    nearest_.clear();
+    cut_.cut(points_, box, c.candidates, nearest_, limit_ + 1);
+    if (nearest_.size() <= limit_) return leaf(c, box, &nearest_);
+    double spacing2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < nearest_.size(); ++i)
+      for (std::size_t j = i + 1; j < nearest_.size(); ++j)
+        spacing2 = std::min(spacing2, dist2<2>(points_[nearest_[i]], points_[nearest_[j]]));
+    return side * side * (64.0 * 64.0) > spacing2 || leaf(c, box, nullptr);
+  }
+
+ private:
+  bool leaf(const CellView<2>& c, const Box<2>& box, const std::vector<PointId>* nearest) {
+    search_.leaf(c.node, box, c.candidates, nearest);
+    return false;
+  }
+
+  const PointSet<2>& points_;
+  std::size_t limit_;
+  EdgeSearch& search_;
+  std::vector<PointId> nearest_;
+  Undominated<2> cut_;
 };
 
 /// Marks the triangles inside holes: those on the right of a boundary segment, and every
@@ -287,12 +363,15 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   options.min_leaf = std::ldexp(root.side, -Tree<2>::max_depth);
   options.max_leaves = job.max_leaves;
   options.progress = job.progress;
-  Field<2> field =
-      refine_root_down(*points, root, options, ManyNearest(*points, job.candidate_limit));
-  seconds.emplace_back("refine", clock.lap());
-
-  std::vector<std::uint64_t> found = EdgeSearch(field, counts).run();
-  seconds.emplace_back("edges", clock.lap());
+  EdgeSearch search(*points, counts);
+  Field<2> field = refine_root_down(*points, root, options,
+                                    SearchAsRefined(*points, job.candidate_limit, search));
+  // Leaves at the deepest level were never offered to the predicate.
+  for (const NodeId leaf : field.tree().leaves())
+    if (field.tree().node(leaf).level == Tree<2>::max_depth)
+      search.leaf(field.tree().node(leaf), field.tree().box(leaf), field.candidates(leaf), nullptr);
+  std::vector<std::uint64_t> found = search.finish(field.tree().box(Tree<2>::root()));
+  seconds.emplace_back("refine and search", clock.lap());
 
   std::vector<std::array<std::uint32_t, 2>> graph(found.size());
   for (std::size_t k = 0; k < found.size(); ++k)

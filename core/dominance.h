@@ -5,6 +5,8 @@
 /// and decides on these shorter lists.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -14,53 +16,71 @@
 
 namespace cdf {
 
-/// Appends to `out` the candidates that no other candidate is certainly nearer to at every
-/// corner of `box` (certainly: by more than the rounding of the squared distances), in their
-/// order. A superset of the points nearest somewhere in the box, if `candidates` is one.
-/// @param corner_dist2 scratch space
-/// @param enough       stop once this many are out (a count that answers "more than N?")
+/// Cuts candidate lists with reusable scratch space, so that cutting allocates nothing once
+/// warm.
 template <int D>
-void undominated(const PointSet<D>& points, const Box<D>& box, std::span<const PointId> candidates,
-                 std::vector<PointId>& out, std::vector<double>& corner_dist2,
-                 std::size_t enough = std::numeric_limits<std::size_t>::max()) {
-  constexpr int corners = 1 << D;
-  const std::size_t k = candidates.size();
-  if (k < 2) {
-    out.insert(out.end(), candidates.begin(), candidates.end());
-    return;
-  }
-  corner_dist2.resize(k * corners);
-  std::size_t best = 0;
-  double best_sum = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < k; ++i) {
-    double sum = 0;
-    for (int c = 0; c < corners; ++c) {
-      Vec<D> corner;
-      for (int a = 0; a < D; ++a) corner[a] = (c >> a) & 1 ? box.hi[a] : box.lo[a];
-      sum += corner_dist2[i * corners + c] = dist2<D>(points[candidates[i]], corner);
+class Undominated {
+ public:
+  /// Appends to `out` the candidates that no other candidate is certainly nearer to at every
+  /// corner of `box` (certainly: by more than the rounding of the squared distances), nearest
+  /// to the corners first. A superset of the points nearest somewhere in the box, if
+  /// `candidates` is one.
+  /// @param enough stop once this many are out (a count that answers "more than N?")
+  void cut(const PointSet<D>& points, const Box<D>& box, std::span<const PointId> candidates,
+           std::vector<PointId>& out,
+           std::size_t enough = std::numeric_limits<std::size_t>::max()) {
+    const std::size_t k = candidates.size();
+    if (k < 2) {
+      out.insert(out.end(), candidates.begin(), candidates.end());
+      return;
     }
-    if (sum < best_sum) best_sum = sum, best = i;
+    rows_.resize(k * row);
+    order_.resize(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      double* r = &rows_[i * row];
+      r[corners] = 0;
+      for (int c = 0; c < corners; ++c) {
+        Vec<D> corner;
+        for (int a = 0; a < D; ++a) corner[a] = (c >> a) & 1 ? box.hi[a] : box.lo[a];
+        r[corners] += r[c] = dist2<D>(points[candidates[i]], corner);
+      }
+      order_[i] = static_cast<std::uint32_t>(i);
+    }
+    // A dominator is nearer at every corner, so nearer in sum: in order of the sum, each
+    // candidate need only be tried against those kept before it (dominance is transitive, the
+    // margins adding up).
+    auto by_sum = [&](std::uint32_t a, std::uint32_t b) {
+      return rows_[a * row + corners] < rows_[b * row + corners];
+    };
+    std::sort(order_.begin(), order_.end(), by_sum);
+    kept_.clear();
+    for (std::size_t i = 0; i < k && kept_.size() < enough; ++i) {
+      const std::uint32_t r = order_[i];
+      bool dominated = false;
+      for (std::size_t j = 0; j < kept_.size() && !dominated; ++j)
+        dominated = dominates(kept_[j], r);
+      if (!dominated) kept_.push_back(r);
+    }
+    for (const std::uint32_t r : kept_) out.push_back(candidates[r]);
   }
-  // Each squared distance is within (D + 2) units of rounding of its value: 8 units of the sum
-  // of the two compared certifies the order for D <= 3.
-  constexpr double margin = 8 * std::numeric_limits<double>::epsilon();
-  auto dominates = [&](std::size_t s, std::size_t r) {
+
+ private:
+  static constexpr int corners = 1 << D;
+  static constexpr int row = corners + 1;  ///< the corner distances and their sum
+
+  bool dominates(std::uint32_t s, std::uint32_t r) const {
+    // Each squared distance is within (D + 2) units of rounding of its value: 8 units of the
+    // sum of the two compared certifies the order for D <= 3.
+    constexpr double margin = 8 * std::numeric_limits<double>::epsilon();
     for (int c = 0; c < corners; ++c) {
-      const double ds = corner_dist2[s * corners + c], dr = corner_dist2[r * corners + c];
+      const double ds = rows_[s * row + c], dr = rows_[r * row + c];
       if (!(dr - ds > margin * (dr + ds))) return false;
     }
     return true;
-  };
-  for (std::size_t r = 0, found = 0; r < k && found < enough; ++r) {
-    // The candidate nearest the corners overall is tried first: it dominates most others.
-    bool dominated = r != best && dominates(best, r);
-    for (std::size_t s = 0; s < k && !dominated; ++s)
-      dominated = s != r && s != best && dominates(s, r);
-    if (!dominated) {
-      out.push_back(candidates[r]);
-      ++found;
-    }
   }
-}
+
+  std::vector<double> rows_;
+  std::vector<std::uint32_t> order_, kept_;
+};
 
 }  // namespace cdf
