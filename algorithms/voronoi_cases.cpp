@@ -38,7 +38,7 @@ VoronoiCase voronoi_hole() {
   std::vector<Vec<2>> sites;
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> jitter(-0.015, 0.015);
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < 16; ++i) {
     for (int j = 0; j < 16; ++j) {
       const Vec<2> x((i + 0.5) / 16 + jitter(rng), (j + 0.5) / 16 + jitter(rng));
       // Sites outside the hole (right of every clockwise side is inside), half a spacing clear.
@@ -53,6 +53,7 @@ VoronoiCase voronoi_hole() {
       }
       if (!inside && !near) sites.push_back(x);
     }
+  }
   VoronoiCase c{"voronoi-hole",
                 "Figs. 5.23-5.24: Delaunay edges of 16 x 16 sites around a four-sided hole, "
                 "ghost points blocking it, root as tight as the sites",

@@ -148,11 +148,12 @@ class EdgeSearch {
                               node.anchor[0] + cells == full || node.anchor[1] + cells == full;
     if (!on_root_side) return;
     // A cell reaching outside the root crosses its boundary, inside some leaf along it.
-    for (const PointId p : *nearest)
+    for (const PointId p : *nearest) {
       if (!taken_[index(p)]) {
         taken_[index(p)] = true;
         outside_.push_back(p);
       }
+    }
   }
 
   /// Decides the pairs outside the root; the edges found, as sorted keys.
@@ -170,7 +171,7 @@ class EdgeSearch {
       by_triangulation(candidates, box, region);
       return;
     }
-    for (std::size_t i = 0; i < candidates.size(); ++i)
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
       for (std::size_t j = i + 1; j < candidates.size(); ++j) {
         const std::uint64_t k = key(index(candidates[i]), index(candidates[j]));
         if (found_.contains(k)) continue;
@@ -178,6 +179,7 @@ class EdgeSearch {
         if (voronoi_edge_meets(sites_, candidates[i], candidates[j], candidates, box, region))
           found_.insert(k);
       }
+    }
   }
 
   /// Within the region the Voronoi diagram of the list is that of all sites; a pair's edge in it
@@ -248,12 +250,13 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> sides;
   sides.reserve(triangles.size() * 2);
   constexpr std::uint32_t none = UINT32_MAX;
-  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
     for (int i = 0; i < 3; ++i) {
       auto [it, fresh] = sides.try_emplace(key(triangles[t][i], triangles[t][(i + 1) % 3]),
                                            std::array<std::uint32_t, 2>{t, none});
       if (!fresh) it->second[1] = t;
     }
+  }
   std::unordered_map<std::uint64_t, bool> boundary;
   for (const auto& s : segments) boundary[key(s[0], s[1])] = true;
   std::vector<bool> hole(triangles.size(), false);
@@ -265,11 +268,12 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
       if (t == none) continue;
       // The triangle runs b -> a along the segment a -> b when it lies on the segment's right.
       const auto& v = triangles[t];
-      for (int i = 0; i < 3; ++i)
+      for (int i = 0; i < 3; ++i) {
         if (v[i] == s[1] && v[(i + 1) % 3] == s[0] && !hole[t]) {
           hole[t] = true;
           stack.push_back(t);
         }
+      }
     }
   }
   while (!stack.empty()) {
@@ -278,11 +282,12 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
     for (int i = 0; i < 3; ++i) {
       const std::uint64_t k = key(triangles[t][i], triangles[t][(i + 1) % 3]);
       if (boundary.count(k)) continue;
-      for (const std::uint32_t u : sides[k])
+      for (const std::uint32_t u : sides[k]) {
         if (u != none && !hole[u]) {
           hole[u] = true;
           stack.push_back(u);
         }
+      }
     }
   }
   return hole;
@@ -352,11 +357,12 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   auto points = std::make_unique<PointSet<2>>(std::move(all));
   const Cube<2> root = job.root ? *job.root : default_root(*points, 0.0);
   const Box<2> root_box = Box<2>::cube(root.lo, root.side);
-  for (std::size_t i = 0; i < points->size(); ++i)
+  for (std::size_t i = 0; i < points->size(); ++i) {
     if (!root_box.contains((*points)[PointId(i)]))
       throw InputError(std::string(i < site_count ? "site " : "ghost point ") +
                        std::to_string(i < site_count ? distinct.input_index[i] : i - site_count) +
                        " lies outside the root");
+  }
   seconds.emplace_back("sites", clock.lap());
 
   RefineOptions options;

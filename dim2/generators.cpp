@@ -112,7 +112,7 @@ std::vector<Vec<2>> delaunay_sites(const std::string& kind, int n, unsigned seed
   if (kind == "circle") {
     // All 324 integer points of the circle of radius 5 * 13 * 17 * 29: co-circular, one
     // Voronoi vertex shared by every cell (n is ignored).
-    const long r = 5 * 13 * 17 * 29, c = 1 << 19;
+    const long r = 5L * 13 * 17 * 29, c = 1L << 19;
     for (long x = -r; x <= r; ++x) {
       const auto y = long(std::llround(std::sqrt(double(r * r - x * x))));
       if (x * x + y * y != r * r) continue;

@@ -140,11 +140,12 @@ bool all_below(const Bisector& line, std::span<const Entry> lower, std::span<con
   }
   if (estimated && top < bottom) return true;
   if (estimated && top_low > bottom_high) return false;
-  for (const auto& l : lower)
+  for (const auto& l : lower) {
     for (const auto& u : upper) {
       const int s = line.compare(l.bound, l.den_sign, u.bound, u.den_sign);
       if (s > 0 || (s == 0 && (l.bound.site || u.bound.site))) return false;
     }
+  }
   return true;
 }
 
@@ -154,11 +155,12 @@ bool beyond_some(const Bisector& line, std::span<const Entry> sites,
                  std::span<const Entry> box_side, int sign) {
   for (const auto& b : box_side) {
     bool all = true;
-    for (const auto& s : sites)
+    for (const auto& s : sites) {
       if (line.compare(s.bound, s.den_sign, b.bound, b.den_sign) != sign) {
         all = false;
         break;
       }
+    }
     if (all) return true;
   }
   return false;
