@@ -52,6 +52,7 @@ void cdf_voronoi(benchmark::State& state, const std::string& kind) {
 void boost_voronoi(benchmark::State& state, const std::string& kind) {
   const auto& s = sites(kind, int(state.range(0)));
   std::vector<boost::polygon::point_data<int>> points;
+  points.reserve(s.size());
   for (const auto& p : s) points.emplace_back(int(p.x()), int(p.y()));
   std::size_t edges = 0;
   for (auto _ : state) {
@@ -68,6 +69,7 @@ void cgal_delaunay(benchmark::State& state, const std::string& kind) {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   const auto& s = sites(kind, int(state.range(0)));
   std::vector<Kernel::Point_2> points;
+  points.reserve(s.size());
   for (const auto& p : s) points.emplace_back(p.x(), p.y());
   std::size_t edges = 0;
   for (auto _ : state) {

@@ -18,7 +18,7 @@ std::vector<test::Edge> edges_of(const VoronoiMesh& mesh) {
 }
 
 TEST(VoronoiMesh, IsTheDelaunayTriangulationOnRandomAndDegenerateSites) {
-  for (const char* kind : {"uniform", "clustered", "graded", "pairs", "circle", "lattice"})
+  for (const char* kind : {"uniform", "clustered", "graded", "pairs", "circle", "lattice"}) {
     for (const int n : {3, 4, 10, 100, 2000}) {
       SCOPED_TRACE(std::string(kind) + " " + std::to_string(n));
       const auto sites = delaunay_sites(kind, n, 11u + unsigned(n));
@@ -26,6 +26,7 @@ TEST(VoronoiMesh, IsTheDelaunayTriangulationOnRandomAndDegenerateSites) {
       test::expect_delaunay(sites, edges_of(mesh));
       EXPECT_EQ(mesh.counts.duplicates, 0u);
     }
+  }
 }
 
 TEST(VoronoiMesh, IsDelaunayOnRoundedCoCircularSites) {

@@ -26,7 +26,7 @@ struct ExactVoronoiTraits {
   using cell_type = boost::polygon::voronoi_cell<double>;
   using vertex_type = boost::polygon::voronoi_vertex<double>;
   using edge_type = boost::polygon::voronoi_edge<double>;
-  struct vertex_equality_predicate_type {
+  struct vertex_equality_predicate_type {  // NOLINT(readability-identifier-naming): Boost's name
     bool operator()(const vertex_type&, const vertex_type&) const { return false; }
   };
 };
@@ -40,6 +40,7 @@ struct OracleEdges {
 /// @pre the sites have integer coordinates of magnitude below 2^31 and are distinct
 inline OracleEdges boost_delaunay_edges(const std::vector<Vec<2>>& sites) {
   std::vector<boost::polygon::point_data<int>> points;
+  points.reserve(sites.size());
   for (const auto& s : sites) points.emplace_back(int(s.x()), int(s.y()));
   boost::polygon::voronoi_diagram<double, ExactVoronoiTraits> vd;
   boost::polygon::construct_voronoi(points.begin(), points.end(), &vd);

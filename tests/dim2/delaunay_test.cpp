@@ -17,12 +17,13 @@ std::vector<test::Edge> edges_of(const std::vector<Vec<2>>& sites) {
 }
 
 TEST(Delaunay, MatchesBoostOnRandomAndDegenerateSites) {
-  for (const char* kind : {"uniform", "clustered", "graded", "pairs", "circle", "lattice"})
+  for (const char* kind : {"uniform", "clustered", "graded", "pairs", "circle", "lattice"}) {
     for (const int n : {3, 4, 10, 300, 3000}) {
       SCOPED_TRACE(std::string(kind) + " " + std::to_string(n));
       const auto sites = delaunay_sites(kind, n, 7u + unsigned(n));
       test::expect_delaunay(sites, edges_of(sites));
     }
+  }
 }
 
 TEST(Delaunay, CollinearSitesGiveTheirChain) {
