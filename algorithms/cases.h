@@ -43,6 +43,7 @@ struct VoronoiCase {
   VoronoiInput input;
   VoronoiJob job;
   PolyFile poly;
+  std::optional<Box<2>> window;  ///< the close view the picture shows, if not the root
 };
 
 /// Names and one-line descriptions of every case, in listing order.

@@ -59,7 +59,8 @@ VoronoiCase voronoi_hole() {
                 "ghost points blocking it, root as tight as the sites",
                 {},
                 {},
-                ring_poly(ring)};
+                ring_poly(ring),
+                {}};
   c.input = with_boundary(std::move(sites), c.poly);
   c.job.segments = c.input.segments;
   Box<2> box{c.input.sites[0], c.input.sites[0]};
@@ -94,7 +95,8 @@ VoronoiCase naca0012_combined() {
                 "airfoil a hole blocked by ghost points, trailing edge included",
                 {},
                 {},
-                {}};
+                {},
+                Box<2>{Vec<2>(0.9, -0.05), Vec<2>(1.05, 0.05)}};
   Vec<2> centre = Vec<2>::Zero();
   for (std::uint32_t i = 0; i < m.mesh.nodes.size(); ++i) {
     if (m.mesh.levels[i] != 0 && inside(m.mesh.nodes, surface, m.mesh.nodes[i])) continue;

@@ -49,7 +49,7 @@ int run_voronoi_case(const std::string& name, const std::filesystem::path& dir) 
   if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
   write_voronoi(mesh, c.input,
                 {(dir / "edges.csv").string(), (dir / "figure.svg").string(),
-                 (dir / "mesh.vtu").string(), (dir / "stats.json").string(), true});
+                 (dir / "mesh.vtu").string(), (dir / "stats.json").string(), true, c.window});
   StagedOutput staged;
   std::ostream& sites = staged.open((dir / "sites.csv").string());
   sites << "x,y\n";

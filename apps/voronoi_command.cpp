@@ -54,7 +54,7 @@ int run_voronoi(const std::vector<std::string>& args) {
   progress.finish(mesh.field.tree().leaf_count());
   write_voronoi(mesh, input,
                 {get(vm, "out-edges"), get(vm, "out-svg"), get(vm, "out-vtu"), get(vm, "out-stats"),
-                 vm.count("svg-quadtree") > 0});
+                 vm.count("svg-quadtree") > 0, std::nullopt});
   if (mesh.counts.missing_segments)
     std::cerr << "cdfmesh voronoi: warning: " << mesh.counts.missing_segments
               << " boundary segments are no Delaunay edge (sites too near them)\n";

@@ -15,7 +15,8 @@ void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const Vor
     const auto ghosts = mesh.points->coords().subspan(mesh.site_count);
     const VoronoiPicture picture{input.sites, ghosts, mesh.edges, input.segments,
                                  paths.svg_quadtree ? &mesh.field : nullptr};
-    write_voronoi_svg(picture, mesh.field.tree().root_box(), staged.open(paths.svg));
+    write_voronoi_svg(picture, paths.window ? *paths.window : mesh.field.tree().root_box(),
+                      staged.open(paths.svg));
   }
   if (!paths.stats.empty()) {
     std::ostream& out = staged.open(paths.stats);

@@ -3,6 +3,7 @@
 /// none of them behind.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "algorithms/voronoi_mesh.h"
@@ -12,7 +13,8 @@ namespace cdf::app {
 /// Where to write; an empty path is not written.
 struct VoronoiPaths {
   std::string edges, svg, vtu, stats;
-  bool svg_quadtree = false;  ///< draw the leaves in the SVG
+  bool svg_quadtree = false;     ///< draw the leaves in the SVG
+  std::optional<Box<2>> window;  ///< the part of the root the SVG shows (default: all)
 };
 
 /// @param input the sites and segments the mesh was made from (input indices)

@@ -106,16 +106,21 @@ struct Interval {
 };
 
 /// Whether the bisector certainly misses the closed box: |x - p|^2 - |x - q|^2, linear in x,
-/// has one strict sign at all four corners (a quick filter; exact where it decides).
+/// has one strict sign at all four corners (a quick filter; exact where it decides). Each term
+/// is a difference times a sum of two differences: within 5 units of rounding of the product of
+/// their magnitudes (the sum may cancel), so 8 units of those certifies the sign.
 bool misses_box(const Vec<2>& p, const Vec<2>& q, const Box<2>& box) {
+  const double ux = q.x() - p.x(), uy = q.y() - p.y();
   int sign = 0;
   for (int corner = 0; corner < 4; ++corner) {
-    const Bounded cx = corner & 1 ? box.hi.x() : box.lo.x();
-    const Bounded cy = corner & 2 ? box.hi.y() : box.lo.y();
-    const Bounded f = (Bounded(q.x()) - p.x()) * ((cx - p.x()) + (cx - q.x())) +
-                      (Bounded(q.y()) - p.y()) * ((cy - p.y()) + (cy - q.y()));
-    const double margin = f.error * (1 + 1e-12);
-    const int s = f.value > margin ? 1 : (-f.value > margin ? -1 : 0);
+    const double cx = corner & 1 ? box.hi.x() : box.lo.x();
+    const double cy = corner & 2 ? box.hi.y() : box.lo.y();
+    const double sx0 = cx - p.x(), sx1 = cx - q.x(), sy0 = cy - p.y(), sy1 = cy - q.y();
+    const double f = ux * (sx0 + sx1) + uy * (sy0 + sy1);
+    const double margin = 8 * detail::rounding *
+                          (std::abs(ux) * (std::abs(sx0) + std::abs(sx1)) +
+                           std::abs(uy) * (std::abs(sy0) + std::abs(sy1)));
+    const int s = f > margin ? 1 : (-f > margin ? -1 : 0);
     if (s == 0 || (sign != 0 && s != sign)) return false;
     sign = s;
   }

@@ -32,6 +32,16 @@ void write_triangles_vtu(std::span<const Vec<2>> sites,
   out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
+namespace {
+
+/// Whether the box spanned by a and b meets the view: what lies outside is not written.
+bool in_view(const Box<2>& view, const Vec<2>& a, const Vec<2>& b) {
+  return std::max(a.x(), b.x()) >= view.lo.x() && std::min(a.x(), b.x()) <= view.hi.x() &&
+         std::max(a.y(), b.y()) >= view.lo.y() && std::min(a.y(), b.y()) <= view.hi.y();
+}
+
+}  // namespace
+
 void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::ostream& out) {
   const Vec<2> extent = view.hi - view.lo;
   const double scale = 800 / extent.maxCoeff();
@@ -50,6 +60,7 @@ void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::o
     const Tree<2>& tree = picture.quadtree->tree();
     for (const NodeId n : tree.leaves()) {
       const Box<2> b = tree.box(n);
+      if (!in_view(view, b.lo, b.hi)) continue;
       std::snprintf(buf, sizeof buf,
                     "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\"/>\n", sx(b.lo.x()),
                     sy(b.hi.y()), (b.hi.x() - b.lo.x()) * scale, (b.hi.y() - b.lo.y()) * scale);
@@ -62,6 +73,7 @@ void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::o
     out << buf;
     for (const auto& e : pairs) {
       const Vec<2>&a = picture.sites[e[0]], &b = picture.sites[e[1]];
+      if (!in_view(view, a, b)) continue;
       std::snprintf(buf, sizeof buf, "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\"/>\n",
                     sx(a.x()), sy(a.y()), sx(b.x()), sy(b.y()));
       out << buf;
@@ -75,6 +87,7 @@ void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::o
     std::snprintf(buf, sizeof buf, "<g fill=\"%s\">\n", colour);
     out << buf;
     for (const Vec<2>& p : points) {
+      if (!in_view(view, p, p)) continue;
       std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.2f\"/>\n", sx(p.x()),
                     sy(p.y()), r);
       out << buf;

@@ -31,8 +31,8 @@ struct VoronoiPicture {
   const Field<2>* quadtree = nullptr;  ///< leaves drawn when given
 };
 
-/// Standalone SVG of the field's root, 800 px on a side, y up: quadtree red, edges blue, hole
-/// boundaries green, sites black, ghost points grey.
+/// Standalone SVG of `view` (the root, or a close view), 800 px on its longer side, y up: quadtree
+/// red, edges blue, hole boundaries green, sites black, ghost points grey.
 void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::ostream& out);
 
 }  // namespace cdf
