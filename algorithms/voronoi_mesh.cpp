@@ -418,15 +418,27 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
                    {},
                    counts,
                    {}};
-  // Back to input indices; ghosts never appear.
+  // Back to input indices, ghosts never appearing, sorted by a counting pass on the first.
   auto input_of = [&](std::uint32_t v) { return mesh.input_index[v]; };
+  std::vector<std::uint32_t> start(input.size() + 1, 0);
+  std::vector<std::array<std::uint32_t, 2>> mapped;
+  mapped.reserve(edges.size());
   for (const std::uint64_t k : edges) {
     const auto a = std::uint32_t(k >> 32), b = std::uint32_t(k);
     if (!is_site(a) || !is_site(b)) continue;
     const std::uint32_t i = input_of(a), j = input_of(b);
-    mesh.edges.push_back({std::min(i, j), std::max(i, j)});
+    mapped.push_back({std::min(i, j), std::max(i, j)});
+    ++start[mapped.back()[0] + 1];
   }
-  std::sort(mesh.edges.begin(), mesh.edges.end());
+  for (std::size_t i = 0; i < input.size(); ++i) start[i + 1] += start[i];
+  mesh.edges.resize(mapped.size());
+  for (const auto& e : mapped) mesh.edges[start[e[0]]++] = e;
+  for (auto first = mesh.edges.begin(); first != mesh.edges.end();) {
+    const auto last =
+        std::find_if(first, mesh.edges.end(), [&](const auto& e) { return e[0] != (*first)[0]; });
+    std::sort(first, last);
+    first = last;
+  }
   mesh.edges.erase(std::unique(mesh.edges.begin(), mesh.edges.end()), mesh.edges.end());
   for (const auto& t : triangles)
     mesh.triangles.push_back({input_of(t[0]), input_of(t[1]), input_of(t[2])});

@@ -35,7 +35,7 @@ class Undominated {
       return;
     }
     rows_.resize(k * row);
-    order_.resize(k);
+    std::uint32_t best = 0;
     for (std::size_t i = 0; i < k; ++i) {
       double* r = &rows_[i * row];
       r[corners] = 0;
@@ -44,17 +44,19 @@ class Undominated {
         for (int a = 0; a < D; ++a) corner[a] = (c >> a) & 1 ? box.hi[a] : box.lo[a];
         r[corners] += r[c] = dist2<D>(points[candidates[i]], corner);
       }
-      order_[i] = static_cast<std::uint32_t>(i);
+      if (r[corners] < rows_[best * row + corners]) best = static_cast<std::uint32_t>(i);
     }
-    // A dominator is nearer at every corner, so nearer in sum: in order of the sum, each
-    // candidate need only be tried against those kept before it (dominance is transitive, the
-    // margins adding up).
-    auto by_sum = [&](std::uint32_t a, std::uint32_t b) {
+    // The candidate nearest the corners in sum dominates most of a list; the few it leaves are
+    // tried in order of the sum, each against those kept before it: a dominator is nearer in
+    // sum, and dominance is transitive (the margins adding up).
+    order_.clear();
+    for (std::uint32_t i = 0; i < k; ++i)
+      if (i == best || !dominates(best, i)) order_.push_back(i);
+    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
       return rows_[a * row + corners] < rows_[b * row + corners];
-    };
-    std::sort(order_.begin(), order_.end(), by_sum);
+    });
     kept_.clear();
-    for (std::size_t i = 0; i < k && kept_.size() < enough; ++i) {
+    for (std::size_t i = 0; i < order_.size() && kept_.size() < enough; ++i) {
       const std::uint32_t r = order_[i];
       bool dominated = false;
       for (std::size_t j = 0; j < kept_.size() && !dominated; ++j)

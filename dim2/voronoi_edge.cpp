@@ -196,6 +196,10 @@ bool voronoi_edge_meets(std::span<const Vec<2>> sites, PointId p, PointId q,
     auto& side = den > 0 ? by_sites.upper[by_sites.uppers++] : by_sites.lower[by_sites.lowers++];
     side = {bound, den};
   }
+  // Most pairs that fail, fail on the sites alone: decided before the box's bounds are made.
+  const std::span<const Entry> site_lower(by_sites.lower, by_sites.lowers),
+      site_upper(by_sites.upper, by_sites.uppers);
+  if (!all_below(line, site_lower, site_upper)) return false;
   bool line_meets_box = true;
   for (int axis = 0; axis < 2; ++axis) {
     const double dq = axis == 0 ? line.p().y() - line.q().y() : line.q().x() - line.p().x();
@@ -215,10 +219,8 @@ bool voronoi_edge_meets(std::span<const Vec<2>> sites, PointId p, PointId q,
       (lower ? by_box.lower[by_box.lowers++] : by_box.upper[by_box.uppers++]) = {bound, den};
     }
   }
-  const std::span<const Entry> site_lower(by_sites.lower, by_sites.lowers),
-      site_upper(by_sites.upper, by_sites.uppers), box_lower(by_box.lower, by_box.lowers),
+  const std::span<const Entry> box_lower(by_box.lower, by_box.lowers),
       box_upper(by_box.upper, by_box.uppers);
-  if (!all_below(line, site_lower, site_upper)) return false;
   if (region == Region::inside)
     return line_meets_box && all_below(line, site_lower, box_upper) &&
            all_below(line, box_lower, site_upper) && all_below(line, box_lower, box_upper);
