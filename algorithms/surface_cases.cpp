@@ -3,6 +3,7 @@
 #include <functional>
 #include <numbers>
 
+#include "algorithms/case_registry.h"
 #include "algorithms/cases.h"
 #include "core/errors.h"
 #include "core/levels.h"
@@ -208,12 +209,7 @@ SurfaceCase viscous_sine() {
                  sine_points(0, 2 * std::numbers::pi, 0.5, 315));
 }
 
-struct Entry {
-  const char* name;
-  SurfaceCase (*make)();
-};
-
-constexpr Entry entries[] = {
+constexpr CaseEntry<SurfaceCase> entries[] = {
     {"circle", circle},
     {"sine", sine_base},
     {"sine-coarse-subsampling", sine_coarse},
@@ -230,21 +226,15 @@ constexpr Entry entries[] = {
 }  // namespace
 
 bool is_surface_case(const std::string& name) {
-  for (const Entry& e : entries)
-    if (name == e.name) return true;
-  return false;
+  return has_case<SurfaceCase>(entries, name);
 }
 
 std::vector<std::pair<std::string, std::string>> list_surface_cases() {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const Entry& e : entries) out.emplace_back(e.name, e.make().description);
-  return out;
+  return describe_cases<SurfaceCase>(entries);
 }
 
 SurfaceCase surface_case(const std::string& name) {
-  for (const Entry& e : entries)
-    if (name == e.name) return e.make();
-  throw InputError("case: no case named '" + name + "' (cdfmesh case --list shows them)");
+  return make_case<SurfaceCase>(entries, name);
 }
 
 }  // namespace cdf

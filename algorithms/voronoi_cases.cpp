@@ -1,6 +1,7 @@
 #include <cmath>
 #include <random>
 
+#include "algorithms/case_registry.h"
 #include "algorithms/cases.h"
 #include "core/errors.h"
 #include "core/robust_predicates.h"
@@ -117,12 +118,7 @@ VoronoiCase naca0012_combined() {
   return c;
 }
 
-struct Entry {
-  const char* name;
-  VoronoiCase (*make)();
-};
-
-constexpr Entry entries[] = {
+constexpr CaseEntry<VoronoiCase> entries[] = {
     {"voronoi-hole", voronoi_hole},
     {"naca0012-combined", naca0012_combined},
 };
@@ -130,21 +126,15 @@ constexpr Entry entries[] = {
 }  // namespace
 
 bool is_voronoi_case(const std::string& name) {
-  for (const Entry& e : entries)
-    if (name == e.name) return true;
-  return false;
+  return has_case<VoronoiCase>(entries, name);
 }
 
 std::vector<std::pair<std::string, std::string>> list_voronoi_cases() {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const Entry& e : entries) out.emplace_back(e.name, e.make().description);
-  return out;
+  return describe_cases<VoronoiCase>(entries);
 }
 
 VoronoiCase voronoi_case(const std::string& name) {
-  for (const Entry& e : entries)
-    if (name == e.name) return e.make();
-  throw InputError("case: no case named '" + name + "' (cdfmesh case --list shows them)");
+  return make_case<VoronoiCase>(entries, name);
 }
 
 }  // namespace cdf

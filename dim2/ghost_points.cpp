@@ -9,28 +9,20 @@
 namespace cdf {
 namespace {
 
-Box<2> segment_bounds(std::span<const Vec<2>> sites, std::span<const BoundarySegment> segments,
-                      double& mean_length) {
+/// The segments in a grid covering them and a margin of twice their mean length beyond, where
+/// ghost rays reach.
+EdgeGrid segment_grid(std::span<const Vec<2>> sites, std::span<const BoundarySegment> segments) {
   Box<2> box{sites[segments[0][0]], sites[segments[0][0]]};
-  mean_length = 0;
+  double mean_length = 0;
   for (const auto& s : segments) {
-    for (const std::uint32_t v : s) {
-      box.lo = box.lo.cwiseMin(sites[v]);
-      box.hi = box.hi.cwiseMax(sites[v]);
-    }
+    for (const std::uint32_t v : s) box = {box.lo.cwiseMin(sites[v]), box.hi.cwiseMax(sites[v])};
     mean_length += (sites[s[1]] - sites[s[0]]).norm();
   }
   mean_length /= double(segments.size());
-  return box;
-}
-
-EdgeGrid segment_grid(std::span<const Vec<2>> sites, std::span<const BoundarySegment> segments,
-                      Box<2> bounds, double mean_length) {
-  // Ghost rays reach up to a segment's length past it: the grid covers that margin too.
-  const double margin = 2 * mean_length + (bounds.hi - bounds.lo).maxCoeff();
-  bounds.lo -= Vec<2>::Constant(margin);
-  bounds.hi += Vec<2>::Constant(margin);
-  EdgeGrid grid(bounds, mean_length, segments.size());
+  const double margin = 2 * mean_length + (box.hi - box.lo).maxCoeff();
+  box.lo -= Vec<2>::Constant(margin);
+  box.hi += Vec<2>::Constant(margin);
+  EdgeGrid grid(box, mean_length, segments.size());
   for (std::uint32_t k = 0; k < segments.size(); ++k)
     grid.insert(k, sites[segments[k][0]], sites[segments[k][1]]);
   return grid;
@@ -42,9 +34,7 @@ std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
                                  std::span<const BoundarySegment> segments) {
   std::vector<Vec<2>> ghosts;
   if (segments.empty()) return ghosts;
-  double mean_length = 0;
-  const Box<2> bounds = segment_bounds(sites, segments, mean_length);
-  EdgeGrid grid = segment_grid(sites, segments, bounds, mean_length);
+  EdgeGrid grid = segment_grid(sites, segments);
   for (std::uint32_t k = 0; k < segments.size(); ++k) {
     const Vec<2>& a = sites[segments[k][0]];
     const Vec<2>& b = sites[segments[k][1]];
@@ -74,9 +64,7 @@ std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
 std::array<long, 2> first_conflicting_segments(std::span<const Vec<2>> sites,
                                                std::span<const BoundarySegment> segments) {
   if (segments.empty()) return {-1, -1};
-  double mean_length = 0;
-  const Box<2> bounds = segment_bounds(sites, segments, mean_length);
-  EdgeGrid grid = segment_grid(sites, segments, bounds, mean_length);
+  EdgeGrid grid = segment_grid(sites, segments);
   for (std::uint32_t k = 0; k < segments.size(); ++k) {
     const Vec<2>& a = sites[segments[k][0]];
     const Vec<2>& b = sites[segments[k][1]];

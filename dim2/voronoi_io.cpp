@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/text_fields.h"
+#include "dim2/svg_canvas.h"
 
 namespace cdf {
 
@@ -32,50 +33,19 @@ void write_triangles_vtu(std::span<const Vec<2>> sites,
   out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
-namespace {
-
-/// Whether the box spanned by a and b meets the view: what lies outside is not written.
-bool in_view(const Box<2>& view, const Vec<2>& a, const Vec<2>& b) {
-  return std::max(a.x(), b.x()) >= view.lo.x() && std::min(a.x(), b.x()) <= view.hi.x() &&
-         std::max(a.y(), b.y()) >= view.lo.y() && std::min(a.y(), b.y()) <= view.hi.y();
-}
-
-}  // namespace
-
 void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::ostream& out) {
-  const Vec<2> extent = view.hi - view.lo;
-  const double scale = 800 / extent.maxCoeff();
-  const double width = extent.x() * scale, height = extent.y() * scale;
-  const auto sx = [&](double x) { return (x - view.lo.x()) * scale; };
-  const auto sy = [&](double y) { return height - (y - view.lo.y()) * scale; };
+  const SvgCanvas canvas(view);
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                "viewBox=\"0 0 %.3f %.3f\">\n<rect width=\"100%%\" height=\"100%%\" "
-                "fill=\"#ffffff\"/>\n",
-                width, height, width, height);
-  out << buf;
-  if (picture.quadtree) {
-    out << "<g fill=\"none\" stroke=\"#e74c3c\" stroke-width=\"0.3\">\n";
-    const Tree<2>& tree = picture.quadtree->tree();
-    for (const NodeId n : tree.leaves()) {
-      const Box<2> b = tree.box(n);
-      if (!in_view(view, b.lo, b.hi)) continue;
-      std::snprintf(buf, sizeof buf,
-                    "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\"/>\n", sx(b.lo.x()),
-                    sy(b.hi.y()), (b.hi.x() - b.lo.x()) * scale, (b.hi.y() - b.lo.y()) * scale);
-      out << buf;
-    }
-    out << "</g>\n";
-  }
+  canvas.begin(out);
+  if (picture.quadtree) canvas.leaves(picture.quadtree->tree(), out);
   auto lines = [&](const char* colour, double stroke, auto&& pairs) {
     std::snprintf(buf, sizeof buf, "<g stroke=\"%s\" stroke-width=\"%.1f\">\n", colour, stroke);
     out << buf;
     for (const auto& e : pairs) {
       const Vec<2>&a = picture.sites[e[0]], &b = picture.sites[e[1]];
-      if (!in_view(view, a, b)) continue;
+      if (!canvas.shows(a, b)) continue;
       std::snprintf(buf, sizeof buf, "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\"/>\n",
-                    sx(a.x()), sy(a.y()), sx(b.x()), sy(b.y()));
+                    canvas.x(a.x()), canvas.y(a.y()), canvas.x(b.x()), canvas.y(b.y()));
       out << buf;
     }
     out << "</g>\n";
@@ -87,9 +57,9 @@ void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::o
     std::snprintf(buf, sizeof buf, "<g fill=\"%s\">\n", colour);
     out << buf;
     for (const Vec<2>& p : points) {
-      if (!in_view(view, p, p)) continue;
-      std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.2f\"/>\n", sx(p.x()),
-                    sy(p.y()), r);
+      if (!canvas.shows(p, p)) continue;
+      std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.2f\"/>\n",
+                    canvas.x(p.x()), canvas.y(p.y()), r);
       out << buf;
     }
     out << "</g>\n";
