@@ -6,10 +6,11 @@ foreach(step
     "${CMAKE_COMMAND};-S;${SOURCE_DIR};-B;${WORK_DIR}/build;-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix"
     "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
     "${WORK_DIR}/build/consumer"
-    "${WORK_DIR}/build/mesher")
+    "${WORK_DIR}/build/mesher"
+    "${WORK_DIR}/build/delaunay")
   execute_process(COMMAND ${step} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "step failed (${rc}): ${step}\n${out}\n${err}")
   endif()
 endforeach()
-message(STATUS "consumer and mesher: ${out}")
+message(STATUS "consumer, mesher and delaunay: ${out}")
