@@ -101,8 +101,11 @@ int run_case(const std::vector<std::string>& args) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
-  write_field(field, {(dir / "leaves.csv").string(), (dir / "field.vtu").string(),
-                      (dir / "field.svg").string()});
+  FieldOutputs out;
+  out.leaves = (dir / "leaves.csv").string();
+  out.vtu = (dir / "field.vtu").string();
+  out.svg = (dir / "field.svg").string();
+  write_field(field, out);
   std::cout << c.name << ": " << c.points.size() << " points, " << field.tree().leaf_count()
             << " leaves -> " << dir.string() << "/{leaves.csv,field.vtu,field.svg}\n";
   return 0;

@@ -17,6 +17,7 @@ constexpr const char* usage =
     "                     [--refine levels|voronoi|objects|short] [--levels SPEC]\n"
     "                     [--subsamples N] [--method root-down|surface-out]\n"
     "                     --out-leaves FILE [--out-vtu FILE] [--out-svg FILE]\n"
+    "                     [--out-vdb FILE [--vdb-half-width W]]\n"
     "                     [--max-leaves N] [--max-depth L] [--short K]\n"
     "Builds the correspondence distance field of the points and writes its leaves.";
 
@@ -55,7 +56,14 @@ int field(const po::variables_map& vm) {
   job.options.progress = [&](std::size_t n) { progress(n); };
   const Field<D> f = build_field(points, job);
   progress.finish(f.tree().leaf_count());
-  write_field(f, {get(vm, "out-leaves"), get(vm, "out-vtu"), get(vm, "out-svg")});
+  FieldOutputs out{get(vm, "out-leaves"),
+                   get(vm, "out-vtu"),
+                   get(vm, "out-svg"),
+                   get(vm, "out-vdb"),
+                   job.levels.empty() ? std::vector<double>{0} : job.levels,
+                   get_real(vm, "vdb-half-width", 3)};
+  if (!(out.vdb_half_width > 0)) throw InputError("--vdb-half-width: must be positive");
+  write_field(f, out);
   return 0;
 }
 
@@ -80,7 +88,10 @@ int run_field(const std::vector<std::string>& args) {
       "max-depth", po::value<std::string>(), "deepest level a split may make (31 in 2D, 21 in 3D)")(
       "out-leaves", po::value<std::string>()->required(), "leaves CSV")(
       "out-vtu", po::value<std::string>(), "leaves as VTK cells")(
-      "out-svg", po::value<std::string>(), "2D picture of the quadtree");
+      "out-svg", po::value<std::string>(), "2D picture of the quadtree")(
+      "out-vdb", po::value<std::string>(),
+      "3D: OpenVDB grid of the distance, voxels the finest leaf, in a band about the levels")(
+      "vdb-half-width", po::value<std::string>(), "with --out-vdb: band half-width in voxels (3)");
   po::variables_map vm;
   if (!parse(args, o, vm, usage)) return 0;
   return get_dim(vm) == 2 ? field<2>(vm) : field<3>(vm);

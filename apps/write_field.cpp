@@ -4,6 +4,7 @@
 #include "core/errors.h"
 #include "core/leaves_io.h"
 #include "dim2/quadtree_svg.h"
+#include "dim3/vdb_io.h"
 
 namespace cdf::app {
 
@@ -11,11 +12,16 @@ template <int D>
 void write_field(const Field<D>& field, const FieldOutputs& out) {
   if constexpr (D != 2)
     if (!out.svg.empty()) throw InputError("--out-svg: pictures are drawn in 2D only");
+  if constexpr (D != 3)
+    if (!out.vdb.empty()) throw InputError("--out-vdb: OpenVDB grids are 3D; use --dim 3");
   StagedOutput staged;
   if (!out.leaves.empty()) write_leaves_csv(field, staged.open(out.leaves));
   if (!out.vtu.empty()) write_leaves_vtu(field, staged.open(out.vtu));
   if constexpr (D == 2)
     if (!out.svg.empty()) write_quadtree_svg(field, staged.open(out.svg));
+  if constexpr (D == 3)
+    if (!out.vdb.empty())
+      write_vdb(field, {out.vdb_levels, out.vdb_half_width}, staged.open(out.vdb));
   staged.commit();
 }
 

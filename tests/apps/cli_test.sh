@@ -174,6 +174,15 @@ bad "surface nan point" "not a finite number" $(printf 'x,y\n0,nan\n' > "$work/n
 bad "surface points outside the root" "surface points lie outside the root" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --root 0,0,1)
 bad "surface negative collapse" "--collapse: must not be negative" $(surface --points "$work/circle.txt" --levels 1 --min-leaf 0.1 --collapse -1)
 
+# The octree as an OpenVDB grid: the file's magic number, and no file where 2D asks for one.
+"$cdfmesh" field --dim 3 --points "$work/p3.txt" --min-leaf 0.1 --levels 0.2 \
+  --out-leaves "$work/vdb.csv" --out-vdb "$work/f.vdb" > /dev/null &&
+  [ "$(head -c 4 "$work/f.vdb" | od -An -tx1 | tr -d ' ')" = "20424456" ] && pass || fail "field --out-vdb"
+rm -f "$work/out.vdb"
+bad "vdb in 2D" "--out-vdb: OpenVDB grids are 3D" $(field --points "$work/p2.txt" --min-leaf 0.1 --out-vdb "$work/out.vdb")
+[ ! -e "$work/out.vdb" ] && pass || fail "vdb in 2D leaves no file"
+bad "vdb half-width" "--vdb-half-width: must be positive" $(field --dim 3 --points "$work/p3.txt" --min-leaf 0.1 --out-vdb "$work/out.vdb" --vdb-half-width 0)
+
 # Voronoi-dual meshing.
 voronoi() { echo voronoi --out-edges "$work/out.csv" "$@"; }
 if "$cdfmesh" voronoi --points "$work/circle.txt" --out-edges "$work/v.csv" --out-vtu "$work/v.vtu" \
