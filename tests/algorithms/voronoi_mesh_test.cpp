@@ -7,8 +7,8 @@
 
 #include "algorithms/cases.h"
 #include "core/errors.h"
-#include "dim2/planar_subdivision.h"
 #include "dim2/generators.h"
+#include "dim2/planar_subdivision.h"
 #include "tests/dim2/delaunay_oracle.h"
 
 namespace cdf {
