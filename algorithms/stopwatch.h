@@ -3,9 +3,12 @@
 #pragma once
 
 #include <chrono>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/text_fields.h"
 
 namespace cdf {
 
@@ -25,5 +28,16 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
+
+/// The phases as the JSON object stats.json holds: `{"phase": seconds, ..., "total": sum}`.
+inline void write_seconds_json(const PhaseSeconds& seconds, std::ostream& out) {
+  double total = 0;
+  out << '{';
+  for (const auto& [phase, s] : seconds) {
+    out << '"' << phase << "\": " << format_real(s, 6) << ", ";
+    total += s;
+  }
+  out << "\"total\": " << format_real(total, 6) << '}';
+}
 
 }  // namespace cdf

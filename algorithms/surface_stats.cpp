@@ -44,13 +44,9 @@ void write_surface_stats(const SurfaceMesh& r, std::ostream& out) {
       << ", \"bridge\": " << rep.bridge << ", \"pinch\": " << rep.pinch
       << ", \"hole\": " << rep.hole << ", \"island\": " << rep.island
       << ", \"isolated\": " << rep.isolated << ", \"total\": " << rep.total() << "}"
-      << ",\n  \"seconds\": {";
-  double total = 0;
-  for (const auto& [phase, s] : r.seconds) {
-    out << '"' << phase << "\": " << short_real(s) << ", ";
-    total += s;
-  }
-  out << "\"total\": " << short_real(total) << "}\n}\n";
+      << ",\n  \"seconds\": ";
+  write_seconds_json(r.seconds, out);
+  out << "\n}\n";
 }
 
 }  // namespace cdf

@@ -5,6 +5,7 @@
 #include "algorithms/cases.h"
 #include "core/errors.h"
 #include "core/robust_predicates.h"
+#include "dim2/planar_subdivision.h"
 
 namespace cdf {
 namespace {
@@ -70,18 +71,6 @@ VoronoiCase voronoi_hole() {
   return c;
 }
 
-/// Whether x lies inside the closed polygon of `segments` (crossing number; x on no segment).
-bool inside(const std::vector<Vec<2>>& xy, const std::vector<MeshEdge>& segments, const Vec<2>& x) {
-  bool in = false;
-  for (const MeshEdge& e : segments) {
-    const Vec<2>&a = xy[e.a], &b = xy[e.b];
-    if ((a.y() > x.y()) != (b.y() > x.y()) &&
-        (a.y() < b.y() ? orient(a, b, x) > 0 : orient(b, a, x) > 0))
-      in = !in;
-  }
-  return in;
-}
-
 VoronoiCase naca0012_combined() {
   // The nodes of the naca0012 surface mesh outside the airfoil are the sites (thesis 5.2.2);
   // its surface edges are the hole, oriented with the airfoil (convex) on their right.
@@ -98,19 +87,25 @@ VoronoiCase naca0012_combined() {
                 {},
                 {},
                 Box<2>{Vec<2>(0.9, -0.05), Vec<2>(1.05, 0.05)}};
+  // The surface edges directed with the airfoil on their right (it is convex: its centre is).
   Vec<2> centre = Vec<2>::Zero();
+  for (const MeshEdge& e : surface) centre += m.mesh.nodes[e.a];
+  centre /= double(surface.size());
+  std::vector<BoundarySegment> hole;
+  for (const MeshEdge& e : surface) {
+    const bool left = orient(m.mesh.nodes[e.a], m.mesh.nodes[e.b], centre) > 0;
+    hole.push_back(left ? BoundarySegment{e.b, e.a} : BoundarySegment{e.a, e.b});
+  }
   for (std::uint32_t i = 0; i < m.mesh.nodes.size(); ++i) {
-    if (m.mesh.levels[i] != 0 && inside(m.mesh.nodes, surface, m.mesh.nodes[i])) continue;
+    int turns = 0;
+    if (m.mesh.levels[i] != 0)
+      for (const auto& h : hole)
+        turns += winding(m.mesh.nodes[h[0]], m.mesh.nodes[h[1]], m.mesh.nodes[i]);
+    if (turns != 0) continue;
     site_of[i] = static_cast<std::uint32_t>(c.input.sites.size());
     c.input.sites.push_back(m.mesh.nodes[i]);
   }
-  for (const MeshEdge& e : surface) centre += m.mesh.nodes[e.a];
-  centre /= double(surface.size());
-  for (const MeshEdge& e : surface) {
-    const std::uint32_t a = site_of[e.a], b = site_of[e.b];
-    const bool left = orient(m.mesh.nodes[e.a], m.mesh.nodes[e.b], centre) > 0;
-    c.input.segments.push_back(left ? BoundarySegment{b, a} : BoundarySegment{a, b});
-  }
+  for (const auto& h : hole) c.input.segments.push_back({site_of[h[0]], site_of[h[1]]});
   c.poly.vertices = c.input.sites;
   c.poly.segments = c.input.segments;
   c.job.segments = c.input.segments;

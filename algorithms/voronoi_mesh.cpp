@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/dominance.h"
 #include "core/errors.h"
@@ -156,6 +157,9 @@ class EdgeSearch {
     }
   }
 
+  /// Set when a split made leaves at the tree's deepest level.
+  bool deepest_leaves = false;
+
   /// Decides the pairs outside the root; the edges found, as sorted keys.
   std::vector<std::uint64_t> finish(const Box<2>& root) {
     counts_.outside_sites = outside_.size();
@@ -214,6 +218,15 @@ class SearchAsRefined {
   SearchAsRefined(const PointSet<2>& points, std::size_t limit, EdgeSearch& search)
       : points_(points), limit_(limit), search_(search) {}
   bool operator()(const CellView<2>& c) {
+    const bool split = decide(c);
+    // Children at the deepest level are never offered to the predicate: mesh_voronoi
+    // searches them after the refinement, if there are any.
+    if (split && c.node.level + 1 == Tree<2>::max_depth) search_.deepest_leaves = true;
+    return split;
+  }
+
+ private:
+  bool decide(const CellView<2>& c) {
     const Box<2> box = c.tree.box(c.node);
     const double side = c.tree.side(c.node.level);
     if (c.candidates.size() <= limit_ || side * side * (64.0 * 64.0) < c.bounds.dmin2)
@@ -230,7 +243,6 @@ class SearchAsRefined {
     return side * side * (64.0 * 64.0) > spacing2 || leaf(c, box, nullptr);
   }
 
- private:
   bool leaf(const CellView<2>& c, const Box<2>& box, const std::vector<PointId>* nearest) {
     search_.leaf(c.node, box, c.candidates, nearest);
     return false;
@@ -257,8 +269,8 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
       if (!fresh) it->second[1] = t;
     }
   }
-  std::unordered_map<std::uint64_t, bool> boundary;
-  for (const auto& s : segments) boundary[key(s[0], s[1])] = true;
+  std::unordered_set<std::uint64_t> boundary;
+  for (const auto& s : segments) boundary.insert(key(s[0], s[1]));
   std::vector<bool> hole(triangles.size(), false);
   std::vector<std::uint32_t> stack;
   for (const auto& s : segments) {
@@ -282,7 +294,7 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
     for (int i = 0; i < 3; ++i) {
       const std::uint64_t k = key(triangles[t][i], triangles[t][(i + 1) % 3]);
       if (boundary.count(k)) continue;
-      for (const std::uint32_t u : sides[k]) {
+      for (const std::uint32_t u : sides.find(k)->second) {
         if (u != none && !hole[u]) {
           hole[u] = true;
           stack.push_back(u);
@@ -373,9 +385,12 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   Field<2> field = refine_root_down(*points, root, options,
                                     SearchAsRefined(*points, job.candidate_limit, search));
   // Leaves at the deepest level were never offered to the predicate.
-  for (const NodeId leaf : field.tree().leaves())
-    if (field.tree().node(leaf).level == Tree<2>::max_depth)
-      search.leaf(field.tree().node(leaf), field.tree().box(leaf), field.candidates(leaf), nullptr);
+  if (search.deepest_leaves) {
+    for (const NodeId leaf : field.tree().leaves())
+      if (field.tree().node(leaf).level == Tree<2>::max_depth)
+        search.leaf(field.tree().node(leaf), field.tree().box(leaf), field.candidates(leaf),
+                    nullptr);
+  }
   std::vector<std::uint64_t> found = search.finish(field.tree().box(Tree<2>::root()));
   seconds.emplace_back("refine and search", clock.lap());
 
@@ -402,7 +417,6 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
       triangles.push_back(v);
       for (int i = 0; i < 3; ++i) edges.push_back(key(v[i], v[(i + 1) % 3]));
     }
-    std::sort(found.begin(), found.end());
     for (const auto& s : segments) {
       if (std::binary_search(found.begin(), found.end(), key(s[0], s[1])))
         edges.push_back(key(s[0], s[1]));

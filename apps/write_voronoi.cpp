@@ -29,13 +29,9 @@ void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const Vor
         << ",\n  \"triangles\": " << mesh.triangles.size()
         << ",\n  \"boundary_segments\": " << input.segments.size()
         << ",\n  \"missing_segments\": " << c.missing_segments
-        << ",\n  \"hole_triangles\": " << c.hole_triangles << ",\n  \"seconds\": {";
-    double total = 0;
-    for (std::size_t k = 0; k < mesh.seconds.size(); ++k) {
-      out << (k ? ", " : "") << '"' << mesh.seconds[k].first << "\": " << mesh.seconds[k].second;
-      total += mesh.seconds[k].second;
-    }
-    out << (mesh.seconds.empty() ? "" : ", ") << "\"total\": " << total << "}\n}\n";
+        << ",\n  \"hole_triangles\": " << c.hole_triangles << ",\n  \"seconds\": ";
+    write_seconds_json(mesh.seconds, out);
+    out << "\n}\n";
   }
   staged.commit();
 }

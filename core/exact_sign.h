@@ -1,9 +1,9 @@
 /// @file
 /// The exact sign of a homogeneous polynomial of doubles, written once as a generic expression:
 /// evaluated first with a forward error bound, and only where the bound cannot certify the sign
-/// again in integers (every double is an integer times a power of two). The predicates of the
-/// Voronoi-dual meshing are built from it; include it from source files only (it brings in
-/// Boost.Multiprecision).
+/// again in integers (every double is an integer times a power of two). The robust predicates
+/// and the Voronoi-dual meshing's tests are built from it; include it from source files only (it
+/// brings in Boost.Multiprecision).
 #pragma once
 
 // GCC 12 reports a false maybe-uninitialized inside Boost.Multiprecision's limb storage.

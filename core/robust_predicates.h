@@ -5,7 +5,7 @@
 ///
 /// Two stages, as adaptive-precision predicates do: the determinant is evaluated in double with a
 /// forward error bound, and only when the bound cannot certify its sign is it recomputed exactly
-/// in integers (every double is an integer times a power of two).
+/// in integers (every double is an integer times a power of two); core/exact_sign.h does both.
 #pragma once
 
 #include <array>

@@ -1,6 +1,7 @@
 #include "dim2/delaunay_faces.h"
 
 #include <algorithm>
+#include <cassert>
 
 #include "core/robust_predicates.h"
 
@@ -40,9 +41,10 @@ Triangulated delaunay_faces(std::span<const Vec<2>> points,
   // The half-edge v -> to[h]; its twin found by a search in the sorted group of to[h].
   auto twin = [&](std::uint32_t v, std::uint32_t h) {
     const std::uint32_t w = to[h];
-    for (std::uint32_t k = begin[w]; k < begin[w + 1]; ++k)
-      if (to[k] == v) return k;
-    return begin[w];
+    std::uint32_t k = begin[w];
+    while (to[k] != v) ++k;  // every edge is in both its ends' groups
+    assert(k < begin[w + 1]);
+    return k;
   };
   std::vector<std::uint32_t> origin(to.size());
   for (std::uint32_t v = 0; v < n; ++v)

@@ -308,14 +308,10 @@ class Subdivision {
 
   /// Winding number of the face's boundary about q, exactly; q is on no boundary edge.
   bool inside(const std::vector<std::uint32_t>& ring, const Vec<2>& q) const {
-    int winding = 0;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const Vec<2>& a = xy_[ring[i]];
-      const Vec<2>& b = xy_[ring[(i + 1) % ring.size()]];
-      if (a.y() <= q.y() && q.y() < b.y() && orient(a, b, q) > 0) ++winding;
-      if (b.y() <= q.y() && q.y() < a.y() && orient(a, b, q) < 0) --winding;
-    }
-    return winding != 0;
+    int turns = 0;
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      turns += winding(xy_[ring[i]], xy_[ring[(i + 1) % ring.size()]], q);
+    return turns != 0;
   }
 
   /// Joins every component nested in a bounded face of another by two non-crossing edges, which
@@ -481,6 +477,12 @@ bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const 
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
   return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
          (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
+}
+
+int winding(const Vec<2>& a, const Vec<2>& b, const Vec<2>& q) {
+  if (a.y() <= q.y() && q.y() < b.y() && orient(a, b, q) > 0) return 1;
+  if (b.y() <= q.y() && q.y() < a.y() && orient(a, b, q) < 0) return -1;
+  return 0;
 }
 
 double ring_area(const std::vector<Vec<2>>& xy, std::span<const std::uint32_t> ring) {
