@@ -1,4 +1,7 @@
-cdf_add_library(dim3 SOURCES generators.cpp vdb_io.cpp HEADERS generators.h vdb_io.h DEPENDS cdf::core)
+cdf_add_library(dim3
+  SOURCES generators.cpp obj_io.cpp stl_io.cpp triangle_mesh.cpp vdb_io.cpp
+  HEADERS generators.h triangle_mesh.h vdb_io.h
+  DEPENDS cdf::core)
 # Debian's libopenvdb-dev ships its find module in the multiarch cmake/OpenVDB folder; the module
 # sets BUILD_SHARED_LIBS, so it runs after the library is made. OpenVDB stays private: no header
 # of ours includes it.
