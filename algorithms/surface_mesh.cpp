@@ -6,6 +6,7 @@
 #include "algorithms/stopwatch.h"
 #include "core/errors.h"
 #include "core/leaf_adjacency.h"
+#include "core/levels.h"
 #include "core/predicates.h"
 #include "core/root.h"
 #include "dim2/edge_collapse.h"
@@ -32,33 +33,15 @@ class SurfacePredicate {
   std::optional<SeveralObjects<2>> objects_;
 };
 
-std::vector<double> checked_levels(std::vector<double> levels) {
-  if (levels.empty() || levels.front() != 0) levels.insert(levels.begin(), 0.0);
-  for (std::size_t k = 0; k < levels.size(); ++k) {
-    if (!std::isfinite(levels[k]) || levels[k] < 0)
-      throw InputError("levels: level " + std::to_string(k) + " is negative or not finite");
-    if (k > 0 && levels[k] <= levels[k - 1])
-      throw InputError("levels: level " + std::to_string(k) + " is not above the one before");
-  }
-  return levels;
-}
-
 }  // namespace
 
 SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job) {
   if (surface.points.empty()) throw InputError("the surface has no points");
   Stopwatch clock;
-  std::vector<double> levels = checked_levels(job.levels);
+  std::vector<double> levels = with_surface_level(job.levels);
   auto points = std::make_unique<PointSet<2>>(surface.points);
   const Cube<2> root = job.root ? *job.root : default_root(*points, levels.back());
-  const Box<2> root_box = Box<2>::cube(root.lo, root.side);
-  const auto outside =
-      std::count_if(points->coords().begin(), points->coords().end(), [&](const Vec<2>& p) {
-        return (p.array() < root_box.lo.array()).any() || (p.array() > root_box.hi.array()).any();
-      });
-  if (outside > 0)
-    throw InputError("--root: " + std::to_string(outside) + " of the " +
-                     std::to_string(points->size()) + " surface points lie outside the root");
+  require_inside(*points, root);
   RefineOptions options;
   options.min_leaf = job.min_leaf;
   options.subsamples = job.subsamples;

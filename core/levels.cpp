@@ -38,4 +38,15 @@ std::vector<double> parse_levels(const std::string& spec) {
   return levels;
 }
 
+std::vector<double> with_surface_level(std::vector<double> levels) {
+  if (levels.empty() || levels.front() != 0) levels.insert(levels.begin(), 0.0);
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (!std::isfinite(levels[k]) || levels[k] < 0)
+      throw InputError("levels: level " + std::to_string(k) + " is negative or not finite");
+    if (k > 0 && levels[k] <= levels[k - 1])
+      throw InputError("levels: level " + std::to_string(k) + " is not above the one before");
+  }
+  return levels;
+}
+
 }  // namespace cdf

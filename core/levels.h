@@ -14,4 +14,8 @@ namespace cdf {
 ///        increasing, or a geometric spec with FIRST <= 0, GROWTH <= 0 or COUNT outside 1..100000
 std::vector<double> parse_levels(const std::string& spec);
 
+/// The levels of a job given in code: the surface prepended when missing, then checked.
+/// @throw InputError for a negative or non-finite level, or levels that are not increasing
+std::vector<double> with_surface_level(std::vector<double> levels);
+
 }  // namespace cdf

@@ -1,5 +1,6 @@
 #include "core/root.h"
 
+#include <algorithm>
 #include <cassert>
 
 #include "core/errors.h"
@@ -20,6 +21,18 @@ Cube<D> default_root(const PointSet<D>& points, double max_level) {
 }
 
 template <int D>
+void require_inside(const PointSet<D>& points, const Cube<D>& root) {
+  const Box<D> box = Box<D>::cube(root.lo, root.side);
+  const auto outside =
+      std::count_if(points.coords().begin(), points.coords().end(), [&](const Vec<D>& p) {
+        return (p.array() < box.lo.array()).any() || (p.array() > box.hi.array()).any();
+      });
+  if (outside > 0)
+    throw InputError("--root: " + std::to_string(outside) + " of the " +
+                     std::to_string(points.size()) + " surface points lie outside the root");
+}
+
+template <int D>
 Cube<D> parse_root(const std::string& text) {
   const auto v = parse_real_list(text, "--root");
   if (v.size() != D + 1)
@@ -35,6 +48,8 @@ Cube<D> parse_root(const std::string& text) {
 
 template Cube<2> default_root(const PointSet<2>&, double);
 template Cube<3> default_root(const PointSet<3>&, double);
+template void require_inside(const PointSet<2>&, const Cube<2>&);
+template void require_inside(const PointSet<3>&, const Cube<3>&);
 template Cube<2> parse_root(const std::string&);
 template Cube<3> parse_root(const std::string&);
 

@@ -1,0 +1,140 @@
+#include "core/offset_nodes.h"
+
+#include <algorithm>
+
+#include "core/leaf_sampler.h"
+
+namespace cdf {
+namespace {
+
+/// Which sub-boxes along each side of a node's leaf hold its level: side 2 * axis + upper, then
+/// the sub-box's position along the other axes, the lower axis varying fastest.
+template <int D>
+class SideFlags {
+ public:
+  explicit SideFlags(int parts) : parts_(parts), per_side_(1) {
+    for (int i = 1; i < D; ++i) per_side_ *= parts;
+  }
+  int per_side() const { return per_side_; }
+  /// Starts the flags of a new node.
+  void add_node() { flags_.resize(flags_.size() + std::size_t{2} * D * per_side_, 0); }
+  /// Marks sub-box `at` of the last node on every side it lies along.
+  void mark(const std::array<int, D>& at) {
+    std::uint8_t* node = flags_.data() + flags_.size() - std::size_t{2} * D * per_side_;
+    for (int axis = 0; axis < D; ++axis) {
+      int along = 0;
+      for (int i = D - 1; i >= 0; --i)
+        if (i != axis) along = along * parts_ + at[i];
+      if (at[axis] == 0) node[(2 * axis) * per_side_ + along] = 1;
+      if (at[axis] == parts_ - 1) node[(2 * axis + 1) * per_side_ + along] = 1;
+    }
+  }
+  void drop_last() { flags_.resize(flags_.size() - std::size_t{2} * D * per_side_); }
+  const std::uint8_t* of(std::uint32_t node, int side) const {
+    return flags_.data() + (std::size_t{node} * 2 * D + side) * per_side_;
+  }
+
+ private:
+  int parts_, per_side_;
+  std::vector<std::uint8_t> flags_;
+};
+
+/// Whether a flagged sub-box of a's side touches one of b's across their shared face. Positions
+/// along the face are in units of a finest cell / parts: exact integers.
+template <int D>
+bool touching(const Node<D>& a, const Node<D>& b, int axis, const std::uint8_t* fa,
+              const std::uint8_t* fb, int parts, int per_side) {
+  const std::uint64_t ca = Tree<D>::cells(a.level), cb = Tree<D>::cells(b.level);
+  for (int i = 0; i < per_side; ++i) {
+    if (!fa[i]) continue;
+    for (int j = 0; j < per_side; ++j) {
+      if (!fb[j]) continue;
+      bool overlap = true;
+      for (int k = 0, ri = i, rj = j; k < D && overlap; ++k) {
+        if (k == axis) continue;
+        const std::uint64_t a0 = std::uint64_t{a.anchor[k]} * parts + (ri % parts) * ca;
+        const std::uint64_t b0 = std::uint64_t{b.anchor[k]} * parts + (rj % parts) * cb;
+        overlap = a0 <= b0 + cb && b0 <= a0 + ca;
+        ri /= parts;
+        rj /= parts;
+      }
+      if (overlap) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+template <int D>
+OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjacency,
+                            const NearestCandidates<D>& nearest, std::span<const double> levels,
+                            int subsamples) {
+  const Tree<D>& tree = field.tree();
+  const int parts = subsamples;
+  LeafSampler<D> sampler(field, parts);
+  SideFlags<D> sides(parts);
+  OffsetNodes<D> out;
+  std::vector<std::uint32_t> first_of_leaf(adjacency.size() + 1, 0);
+  std::vector<double> levels2;
+  for (double d : levels) levels2.push_back(d * d);
+  for (std::uint32_t leaf = 0; leaf < adjacency.size(); ++leaf) {
+    first_of_leaf[leaf] = static_cast<std::uint32_t>(out.size());
+    const NodeId id = adjacency.leaf(leaf);
+    const double lo = field.dmin2(id), hi = field.dmax2(id);
+    auto k = std::lower_bound(levels2.begin() + 1, levels2.end(), lo);
+    if (k == levels2.end() || *k > hi) continue;
+    sampler.sample(id, nearest.of(leaf));
+    for (; k != levels2.end() && *k <= hi; ++k) {
+      Vec<D> sum = Vec<D>::Zero();
+      int holding = 0;
+      sides.add_node();
+      for (int sub = 0; sub < sampler.sub_count(); ++sub) {
+        if (!sampler.crosses(sub, *k)) continue;
+        sum += sampler.sub_midpoint(sub);
+        ++holding;
+        sides.mark(sampler.sub_index(sub));
+      }
+      if (holding == 0) {
+        sides.drop_last();
+        continue;
+      }
+      out.position.push_back(sum / holding);
+      out.level.push_back(static_cast<int>(k - levels2.begin()));
+      out.leaf.push_back(leaf);
+    }
+  }
+  first_of_leaf.back() = static_cast<std::uint32_t>(out.size());
+  const auto node_at = [&](std::uint32_t leaf, int level) {
+    for (std::uint32_t n = first_of_leaf[leaf]; n < first_of_leaf[leaf + 1]; ++n)
+      if (out.level[n] == level) return n;
+    return LeafAdjacency<D>::none;
+  };
+  for (std::uint32_t na = 0; na < out.size(); ++na) {
+    const std::uint32_t a = out.leaf[na];
+    const Node<D>& node_a = tree.node(adjacency.leaf(a));
+    for (const auto& n : adjacency.neighbours_of(a)) {
+      if (n.contact != Contact::face || n.leaf < a) continue;
+      const std::uint32_t nb = node_at(n.leaf, out.level[na]);
+      if (nb == LeafAdjacency<D>::none) continue;
+      const Node<D>& node_b = tree.node(adjacency.leaf(n.leaf));
+      const std::uint64_t ca = Tree<D>::cells(node_a.level), cb = Tree<D>::cells(node_b.level);
+      int axis = 0;
+      while (node_a.anchor[axis] + ca != node_b.anchor[axis] &&
+             node_b.anchor[axis] + cb != node_a.anchor[axis])
+        ++axis;
+      const bool a_below = node_a.anchor[axis] + ca == node_b.anchor[axis];
+      if (touching<D>(node_a, node_b, axis, sides.of(na, 2 * axis + (a_below ? 1 : 0)),
+                      sides.of(nb, 2 * axis + (a_below ? 0 : 1)), parts, sides.per_side()))
+        out.joins.push_back({na, nb});
+    }
+  }
+  return out;
+}
+
+template OffsetNodes<2> offset_nodes(const Field<2>&, const LeafAdjacency<2>&,
+                                     const NearestCandidates<2>&, std::span<const double>, int);
+template OffsetNodes<3> offset_nodes(const Field<3>&, const LeafAdjacency<3>&,
+                                     const NearestCandidates<3>&, std::span<const double>, int);
+
+}  // namespace cdf
