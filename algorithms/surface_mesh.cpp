@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "algorithms/stopwatch.h"
+#include "core/stopwatch.h"
 #include "core/errors.h"
 #include "core/leaf_adjacency.h"
 #include "core/levels.h"

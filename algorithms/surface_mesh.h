@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "algorithms/stopwatch.h"
+#include "core/stopwatch.h"
 #include "core/field.h"
 #include "core/refine.h"
 #include "dim2/merged_regions.h"

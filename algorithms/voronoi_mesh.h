@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "algorithms/stopwatch.h"
+#include "core/stopwatch.h"
 #include "core/field.h"
 #include "dim2/ghost_points.h"
 #include "dim2/poly_io.h"

@@ -10,6 +10,8 @@
 #include "core/root.h"
 #include "dim2/image_surface.h"
 #include "dim2/poly_io.h"
+#include "dim3/offset_surfaces.h"
+#include "dim3/triangle_mesh.h"
 
 namespace cdf::app {
 namespace {
@@ -20,9 +22,13 @@ constexpr const char* usage =
     "                       --levels SPEC --min-leaf H [--subsamples N]\n"
     "                       [--merge interior,between] [--collapse TOL] [--root X0,Y0,SIDE]\n"
     "                       [--window X0,Y0,X1,Y1] [--max-leaves N] --out DIR\n"
+    "       cdfmesh surface --dim 3 (--points FILE | --mesh FILE.stl|FILE.obj [--spacing S])\n"
+    "                       --levels SPEC --min-leaf H [--subsamples N]\n"
+    "                       [--root X0,Y0,Z0,SIDE] [--max-leaves N] --out DIR\n"
     "Surface-oriented meshing (thesis 4.1): offset contours, normal correspondences, merged\n"
     "regions and polygons, written as nodes/edges/polygons CSV, mesh.vtu, mesh.msh, figure.svg\n"
-    "and stats.json in DIR.";
+    "and stats.json in DIR. In 3D (thesis 6.1), the offset surfaces as points joined across\n"
+    "octree faces: nodes.csv (x,y,z,level), edges.csv, surface.vtu and stats.json in DIR.";
 
 MergeKinds parse_merge(const std::string& text) {
   MergeKinds kinds;
@@ -57,12 +63,44 @@ Surface read_surface(const po::variables_map& vm) {
   return image_surface(read_png(path), options, path);
 }
 
+/// 3D point generation (thesis 6.1): the offset surfaces of points or a sampled triangle mesh.
+int run_surface_3d(const po::variables_map& vm) {
+  for (const char* planar :
+       {"poly", "per-segment", "image", "threshold", "thick", "merge", "collapse", "window"})
+    if (vm.count(planar))
+      throw InputError(std::string("--") + planar + ": not available with --dim 3");
+  if (vm.count("points") + vm.count("mesh") != 1)
+    throw InputError("--dim 3: give exactly one of --points and --mesh");
+  OffsetSurfaceJob job;
+  job.levels = parse_levels(get(vm, "levels"));
+  job.min_leaf = get_real(vm, "min-leaf", 0);
+  job.subsamples = int(get_whole(vm, "subsamples", 5, 1, 64));
+  if (vm.count("root")) job.root = parse_root<3>(get(vm, "root"));
+  job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+  if (vm.count("spacing") && !vm.count("mesh")) throw InputError("--spacing: only with --mesh");
+  const PointSet<3> points = vm.count("points")
+                                 ? read_points_file<3>(get(vm, "points"))
+                                 : sample_surface(read_triangle_mesh_file(get(vm, "mesh")),
+                                                  get_real(vm, "spacing", job.min_leaf));
+  Progress progress("offset surfaces");
+  job.progress = [&](std::size_t n) { progress(n); };
+  const OffsetSurfaces result = offset_surfaces(points, job);
+  progress.finish(result.field.tree().leaf_count());
+  write_surface(result, get(vm, "out"));
+  std::cout << result.points->size() << " surface points, " << result.field.tree().leaf_count()
+            << " leaves, " << result.nodes.size() << " nodes, " << result.edges.size()
+            << " edges -> " << get(vm, "out") << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_surface(const std::vector<std::string>& args) {
   po::options_description o("surface options");
-  o.add_options()("points", po::value<std::string>(),
-                  "surface points file (optional object column)")(
+  o.add_options()("dim", po::value<std::string>(), "2 (default) or 3")(
+      "points", po::value<std::string>(), "surface points file (optional object column)")(
+      "mesh", po::value<std::string>(), "with --dim 3: STL or OBJ triangle mesh")(
+      "spacing", po::value<std::string>(), "with --mesh: sample spacing (default: --min-leaf)")(
       "poly", po::value<std::string>(), "Triangle .poly file of boundary segments")(
       "per-segment", po::value<std::string>(), "with --poly: points per segment (1: each start)")(
       "image", po::value<std::string>(), "PNG image; objects are the dark pixels")(
@@ -79,6 +117,9 @@ int run_surface(const std::vector<std::string>& args) {
       "out", po::value<std::string>()->required(), "output directory (created if missing)");
   po::variables_map vm;
   if (!parse(args, o, vm, usage)) return 0;
+  if (get_dim(vm) == 3) return run_surface_3d(vm);
+  for (const char* spatial : {"mesh", "spacing"})
+    if (vm.count(spatial)) throw InputError(std::string("--") + spatial + ": only with --dim 3");
   SurfaceJob job;
   job.levels = parse_levels(get(vm, "levels"));
   job.min_leaf = get_real(vm, "min-leaf", 0);

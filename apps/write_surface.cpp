@@ -5,20 +5,46 @@
 
 #include "algorithms/surface_stats.h"
 #include "apps/staged_output.h"
+#include "core/edges_io.h"
 #include "core/errors.h"
 #include "core/query.h"
+#include "core/stopwatch.h"
 #include "core/text_fields.h"
 #include "dim2/mesh_io.h"
 #include "dim2/mesh_svg.h"
+#include "dim3/offset_surface_io.h"
 
 namespace cdf::app {
 
+namespace {
+
+std::filesystem::path output_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create: " + ec.message());
+  return dir;
+}
+
+void write_offset_stats(const OffsetSurfaces& s, std::ostream& out) {
+  std::vector<std::size_t> per_level(s.levels.size(), 0);
+  for (const int level : s.level) ++per_level[std::size_t(level)];
+  out << "{\n  \"surface_points\": " << s.points->size()
+      << ",\n  \"leaves\": " << s.field.tree().leaf_count()
+      << ",\n  \"candidates\": " << s.field.candidate_count() << ",\n  \"levels\": [";
+  for (std::size_t k = 0; k < s.levels.size(); ++k)
+    out << (k ? ", " : "") << format_real(s.levels[k]);
+  out << "],\n  \"nodes\": " << s.nodes.size() << ",\n  \"nodes_per_level\": [";
+  for (std::size_t k = 0; k < per_level.size(); ++k) out << (k ? ", " : "") << per_level[k];
+  out << "],\n  \"edges\": " << s.edges.size() << ",\n  \"seconds\": ";
+  write_seconds_json(s.seconds, out);
+  out << "\n}\n";
+}
+
+}  // namespace
+
 void write_surface(const SurfaceMesh& result, const std::string& dir,
                    const std::optional<Box<2>>& window) {
-  const std::filesystem::path d = dir;
-  std::error_code ec;
-  std::filesystem::create_directories(d, ec);
-  if (ec) throw InputError(dir + ": cannot create: " + ec.message());
+  const std::filesystem::path d = output_directory(dir);
   std::vector<double> wall;
   for (const Vec<2>& x : result.mesh.nodes)
     wall.push_back(std::sqrt(nearest_dist2(result.field, x)));
@@ -33,6 +59,16 @@ void write_surface(const SurfaceMesh& result, const std::string& dir,
   write_mesh_msh(result.mesh, at("mesh.msh"));
   write_mesh_svg(result.field, result.mesh, window, at("figure.svg"));
   write_surface_stats(result, at("stats.json"));
+  staged.commit();
+}
+
+void write_surface(const OffsetSurfaces& result, const std::string& dir) {
+  const std::filesystem::path d = output_directory(dir);
+  StagedOutput staged;
+  write_offset_nodes_csv(result, staged.open((d / "nodes.csv").string()));
+  write_edges_csv(result.edges, staged.open((d / "edges.csv").string()));
+  write_offset_surfaces_vtu(result, staged.open((d / "surface.vtu").string()));
+  write_offset_stats(result, staged.open((d / "stats.json").string()));
   staged.commit();
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "algorithms/surface_mesh.h"
+#include "dim3/offset_surfaces.h"
 
 namespace cdf::app {
 
@@ -14,6 +15,10 @@ namespace cdf::app {
 /// @throw InputError if the directory or a file cannot be written
 void write_surface(const SurfaceMesh& result, const std::string& dir,
                    const std::optional<Box<2>>& window);
+
+/// The 3D directory: nodes.csv (x,y,z,level), edges.csv, surface.vtu and stats.json.
+/// @throw InputError if the directory or a file cannot be written
+void write_surface(const OffsetSurfaces& result, const std::string& dir);
 
 /// Parses `X0,Y0,X1,Y1` with X0 < X1 and Y0 < Y1.
 /// @throw InputError otherwise

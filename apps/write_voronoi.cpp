@@ -3,13 +3,14 @@
 #include <ostream>
 
 #include "apps/staged_output.h"
+#include "core/edges_io.h"
 #include "dim2/voronoi_io.h"
 
 namespace cdf::app {
 
 void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const VoronoiPaths& paths) {
   StagedOutput staged;
-  if (!paths.edges.empty()) write_voronoi_edges(mesh.edges, staged.open(paths.edges));
+  if (!paths.edges.empty()) write_edges_csv(mesh.edges, staged.open(paths.edges));
   if (!paths.vtu.empty()) write_triangles_vtu(input.sites, mesh.triangles, staged.open(paths.vtu));
   if (!paths.svg.empty()) {
     const auto ghosts = mesh.points->coords().subspan(mesh.site_count);

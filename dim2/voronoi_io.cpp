@@ -9,11 +9,6 @@
 
 namespace cdf {
 
-void write_voronoi_edges(std::span<const std::array<std::uint32_t, 2>> edges, std::ostream& out) {
-  out << "i,j\n";
-  for (const auto& e : edges) out << e[0] << ',' << e[1] << '\n';
-}
-
 void write_triangles_vtu(std::span<const Vec<2>> sites,
                          std::span<const std::array<std::uint32_t, 3>> triangles,
                          std::ostream& out) {

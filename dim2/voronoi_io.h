@@ -14,9 +14,6 @@
 
 namespace cdf {
 
-/// `i,j`, one edge per line, as given (sorted, i < j).
-void write_voronoi_edges(std::span<const std::array<std::uint32_t, 2>> edges, std::ostream& out);
-
 /// Triangles as VTK_TRIANGLE cells over every input site (duplicates stay, unused).
 void write_triangles_vtu(std::span<const Vec<2>> sites,
                          std::span<const std::array<std::uint32_t, 3>> triangles,

@@ -214,6 +214,35 @@ bad "voronoi nan" "not a finite number" $(voronoi --points "$work/nan.txt")
 bad "voronoi collinear with a hole" "all lie on one line" $(voronoi --points "$work/line.txt" --poly "$work/line.poly")
 bad "voronoi overlapping holes" "holes may not overlap" $(voronoi --points "$work/p2.txt" --poly "$work/overlap.poly")
 bad "voronoi 3D" "--dim 3" $(voronoi --points "$work/p3.txt" --dim 3)
+
+# 3D offset surfaces, from points and from STL and OBJ meshes.
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' > "$work/tri.stl"
+head -6 "$work/tri.stl" > "$work/cut.stl"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$work/tri.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n' > "$work/range.obj"
+if "$cdfmesh" surface --dim 3 --mesh "$work/tri.stl" --spacing 0.1 --levels 0.1 --min-leaf 0.1 \
+     --subsamples 3 --out "$work/s3" > /dev/null &&
+   "$cdfmesh" surface --dim 3 --mesh "$work/tri.obj" --spacing 0.1 --levels 0.1 --min-leaf 0.1 \
+     --subsamples 3 --out "$work/s3obj" > /dev/null; then
+  head -1 "$work/s3/nodes.csv" | grep -qx 'x,y,z,level' && pass || fail "3D nodes header"
+  head -1 "$work/s3/edges.csv" | grep -qx 'i,j' && pass || fail "3D edges header"
+  cmp -s "$work/s3/nodes.csv" "$work/s3obj/nodes.csv" && pass || fail "STL and OBJ of one triangle differ"
+  /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['surface_points'] >= 35 and s['nodes'] == sum(s['nodes_per_level'])" \
+    "$work/s3/stats.json" && pass || fail "3D surface stats"
+else
+  fail "3D surface run"
+fi
+"$cdfmesh" surface --dim 3 --points "$work/p3.txt" --levels 0.2 --min-leaf 0.2 --subsamples 2 --out "$work/s3p" > /dev/null &&
+  [ -s "$work/s3p/surface.vtu" ] && pass || fail "3D surface from points"
+bad "3D surface truncated STL" "cut.stl:6: the file ends inside a facet" $(surface --dim 3 --mesh "$work/cut.stl" --levels 0.1 --min-leaf 0.1)
+bad "3D surface OBJ index" "range.obj:4: face index 4 out of range" $(surface --dim 3 --mesh "$work/range.obj" --levels 0.1 --min-leaf 0.1)
+bad "3D surface extension" "expected a .stl or .obj" $(surface --dim 3 --mesh "$work/p3.txt" --levels 0.1 --min-leaf 0.1)
+bad "3D surface spacing" "more than 134217728 surface points" $(surface --dim 3 --mesh "$work/tri.obj" --spacing 1e-9 --levels 0.1 --min-leaf 0.1)
+bad "3D surface nan" "nan3.txt:2: .nan. is not a finite number" $(printf "0 0 0\n0 nan 1\n" > "$work/nan3.txt"; surface --dim 3 --points "$work/nan3.txt" --levels 0.1 --min-leaf 0.1)
+bad "3D surface planar option" "--merge: not available with --dim 3" $(surface --dim 3 --points "$work/p3.txt" --levels 0.1 --min-leaf 0.1 --merge interior)
+bad "3D surface two sources" "exactly one of --points and --mesh" $(surface --dim 3 --points "$work/p3.txt" --mesh "$work/tri.obj" --levels 0.1 --min-leaf 0.1)
+bad "2D surface mesh" "--mesh: only with --dim 3" $(surface --points "$work/p2.txt" --mesh "$work/tri.obj" --levels 0.1 --min-leaf 0.1)
+bad "3D surface root" "lie outside the root" $(surface --dim 3 --points "$work/p3.txt" --levels 0.1 --min-leaf 0.1 --root 0,0,0,0.5)
 bad "voronoi outside the root" "lies outside the root" $(voronoi --points "$work/p2.txt" --root 0,0,0.5)
 bad "voronoi needs --out-edges" "out-edges" voronoi --points "$work/p2.txt"
 bad "voronoi bad poly" "missing.poly:5" $(voronoi --points "$work/p2.txt" --poly "$work/missing.poly")

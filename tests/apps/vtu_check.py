@@ -56,6 +56,35 @@ def check_mesh(cdfmesh, work):
         assert ids == [int(v) for v in row["nodes"].split()], k
 
 
+def check_offsets(cdfmesh, work):
+    """The 3D offset surfaces of an OBJ box: a vertex cell per node, a line cell per edge."""
+    obj, out = work / "box.obj", work / "offsets"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                   "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n")
+    subprocess.run([cdfmesh, "surface", "--dim", "3", "--mesh", str(obj), "--spacing", "0.1",
+                    "--levels", "0.1,0.3", "--min-leaf", "0.1", "--subsamples", "3",
+                    "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    nodes = list(csv.DictReader((out / "nodes.csv").open()))
+    edges = list(csv.DictReader((out / "edges.csv").open()))
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(out / "surface.vtu"))
+    reader.Update()
+    grid = reader.GetOutput()
+    assert grid.GetNumberOfPoints() == len(nodes), (grid.GetNumberOfPoints(), len(nodes))
+    assert grid.GetNumberOfCells() == len(nodes) + len(edges)
+    level, wall = grid.GetPointData().GetArray("level"), grid.GetPointData().GetArray("wall_distance")
+    assert level is not None and wall is not None
+    for k, row in enumerate(nodes):
+        assert level.GetValue(k) == int(row["level"])
+        assert grid.GetPoint(k) == (float(row["x"]), float(row["y"]), float(row["z"]))
+    for k, row in enumerate(edges):
+        cell = len(nodes) + k
+        assert grid.GetCellType(cell) == vtk.VTK_LINE
+        line = grid.GetCell(cell)
+        assert [line.GetPointId(0), line.GetPointId(1)] == [int(row["i"]), int(row["j"])]
+    assert {int(r["level"]) for r in nodes} == {0, 1, 2}
+
+
 def main():
     cdfmesh = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
@@ -66,7 +95,8 @@ def main():
         check(cdfmesh, work, 2, p2, ["--min-leaf", "0.02"])
         check(cdfmesh, work, 3, p3, ["--min-leaf", "0.1", "--levels", "0.2"])
         check_mesh(cdfmesh, work)
-    print("3 passed, 0 failed")
+        check_offsets(cdfmesh, work)
+    print("4 passed, 0 failed")
 
 
 main()

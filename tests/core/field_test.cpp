@@ -8,7 +8,7 @@
 
 #include "core/refine.h"
 #include "core/surface_out.h"
-#include "tests/core/field_oracle.h"
+#include "tests/core/field_invariants.h"
 #include "tests/point_sets.h"
 
 namespace cdf::test {
@@ -29,80 +29,6 @@ std::vector<std::pair<std::string, PointSet<D>>> inputs() {
   out.emplace_back("lattice", lattice<D>(D == 2 ? 12 : 5));
   out.emplace_back("objects", two_objects<D>(300, 6));
   return out;
-}
-
-/// Checks invariants 1-4 on `sampled` leaves against brute force, and 5 on all of them.
-template <int D>
-void check_invariants(const Field<D>& field, std::size_t max_checked, unsigned seed) {
-  const Tree<D>& tree = field.tree();
-  const PointSet<D>& points = field.points();
-  std::vector<NodeId> leaves = tree.leaves();
-  ASSERT_EQ(leaves.size(), tree.leaf_count());
-
-  // Invariant 5: the leaves tile the root once. Along the Morton curve, each leaf starts
-  // exactly where the previous one ends, and together they fill the root's key range.
-  std::uint64_t next = 0;
-  for (NodeId n : leaves) {
-    const Node<D>& nd = tree.node(n);
-    ASSERT_EQ(morton_key<D>(nd.anchor), next);
-    std::uint64_t volume = 1;
-    for (int i = 0; i < D; ++i) volume *= Tree<D>::cells(nd.level);
-    next += volume;
-  }
-  std::uint64_t root_volume = 1;
-  for (int i = 0; i < D; ++i) root_volume *= Tree<D>::cells(0);
-  ASSERT_EQ(next, root_volume);
-
-  std::mt19937_64 rng(seed);
-  std::shuffle(leaves.begin(), leaves.end(), rng);
-  if (leaves.size() > max_checked) leaves.resize(max_checked);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (std::size_t rank = 0; rank < leaves.size(); ++rank) {
-    const NodeId n = leaves[rank];
-    const BruteCell<D> brute = brute_cell(points, tree, tree.node(n), field.subsamples());
-    // Invariants 1 and 3, bit for bit: a leaf's field depends only on its box and the points.
-    ASSERT_EQ(field.dmin2(n), brute.dmin2);
-    ASSERT_EQ(field.dmax2(n), brute.dmax2);
-    const auto c = field.candidates(n);
-    ASSERT_TRUE(std::equal(c.begin(), c.end(), brute.candidates.begin(), brute.candidates.end()));
-    ASSERT_TRUE(std::is_sorted(c.begin(), c.end()));
-    // The subsampled bound is no looser than the loose one.
-    ASSERT_LE(field.dmax2(n), brute.loose);
-    // Invariant 2 and 3 at samples: corners, centre and random positions in the leaf.
-    const Box<D> b = tree.box(n);
-    std::vector<Vec<D>> samples;
-    for (int k = 0; k < Dim<D>::children; ++k) {
-      Vec<D> x;
-      for (int i = 0; i < D; ++i) x[i] = (k >> i & 1) ? b.hi[i] : b.lo[i];
-      samples.push_back(x);
-    }
-    samples.push_back((b.lo + b.hi) / 2);
-    for (int s = 0; s < 8; ++s) {
-      Vec<D> x;
-      for (int i = 0; i < D; ++i)
-        x[i] = std::clamp(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.lo[i], b.hi[i]);
-      samples.push_back(x);
-    }
-    for (const Vec<D>& x : samples) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& p : points.coords()) best = std::min(best, dist2(p, x));
-      ASSERT_LE(field.dmin2(n), best);
-      ASSERT_LE(best, field.dmax2(n));
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        if (dist2(points[PointId(k)], x) == best) {
-          ASSERT_TRUE(std::binary_search(c.begin(), c.end(), PointId(k)))
-              << "a nearest point of a sample is not a candidate";
-        }
-      }
-    }
-    // Invariant 4: a child's candidates are a subset of every ancestor's (a few leaves' chains).
-    if (rank >= 8) continue;
-    for (NodeId a : ancestry(tree, n)) {
-      const BruteCell<D> up = brute_cell(points, tree, tree.node(a), field.subsamples());
-      ASSERT_TRUE(std::includes(up.candidates.begin(), up.candidates.end(), c.begin(), c.end()));
-      ASSERT_LE(field.dmax2(n), up.dmax2);
-    }
-  }
 }
 
 template <int D>
@@ -127,7 +53,7 @@ TYPED_TEST(FieldTest, VoronoiRefinementHoldsTheInvariants) {
   for (const auto& [name, pts] : inputs<D>())
     for (int subsamples : {1, 3}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
-      check_invariants(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples), 40, 1);
+      expect_field_invariants(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples), 40, 1);
     }
 }
 
@@ -136,7 +62,7 @@ TYPED_TEST(FieldTest, LevelRefinementHoldsTheInvariants) {
   for (const auto& [name, pts] : inputs<D>())
     for (int subsamples : {1, 2, 5}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
-      check_invariants(level_field(pts, D == 2 ? 0.01 : 0.05, subsamples), 30, 2);
+      expect_field_invariants(level_field(pts, D == 2 ? 0.01 : 0.05, subsamples), 30, 2);
     }
 }
 
@@ -148,7 +74,7 @@ TYPED_TEST(FieldTest, ObjectRefinementSeparatesObjects) {
   o.subsamples = 2;
   const Field<D> f =
       refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, SeveralObjects<D>(pts));
-  check_invariants(f, 40, 3);
+  expect_field_invariants(f, 40, 3);
   // Every leaf larger than the minimum sees one object only.
   for (NodeId n : f.tree().leaves()) {
     if (f.tree().side(f.tree().node(n).level) <= o.min_leaf) continue;
@@ -160,7 +86,7 @@ TYPED_TEST(FieldTest, ObjectRefinementSeparatesObjects) {
 TYPED_TEST(FieldTest, TwentyThousandPoints) {
   constexpr int D = TypeParam::value;
   const PointSet<D> pts = uniform<D>(20000, 11);
-  check_invariants(voronoi_field(pts, D == 2 ? 0.005 : 0.1, 2), 20, 4);
+  expect_field_invariants(voronoi_field(pts, D == 2 ? 0.005 : 0.1, 2), 20, 4);
 }
 
 TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {

@@ -1,0 +1,19 @@
+/// @file
+/// The edges CSV of DESIGN.md, shared by every writer of node-to-node connectivity.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <ostream>
+#include <span>
+
+namespace cdf {
+
+/// `i,j`, one edge per line, as given (callers pass them sorted, i < j).
+inline void write_edges_csv(std::span<const std::array<std::uint32_t, 2>> edges,
+                            std::ostream& out) {
+  out << "i,j\n";
+  for (const auto& e : edges) out << e[0] << ',' << e[1] << '\n';
+}
+
+}  // namespace cdf

@@ -1,0 +1,43 @@
+#include "dim3/offset_surface_io.h"
+
+#include "core/text_fields.h"
+
+namespace cdf {
+
+void write_offset_nodes_csv(const OffsetSurfaces& s, std::ostream& out) {
+  out << "x,y,z,level\n";
+  for (std::size_t n = 0; n < s.nodes.size(); ++n)
+    out << format_real(s.nodes[n][0]) << ',' << format_real(s.nodes[n][1]) << ','
+        << format_real(s.nodes[n][2]) << ',' << s.level[n] << '\n';
+}
+
+void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& out) {
+  const std::size_t nodes = s.nodes.size(), lines = s.edges.size();
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+         "<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+      << nodes << "\" NumberOfCells=\"" << nodes + lines
+      << "\">\n<PointData Scalars=\"level\">\n"
+         "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
+  for (const int level : s.level) out << level << '\n';
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
+  for (const double d : s.wall_distance) out << format_real(d) << '\n';
+  out << "</DataArray>\n</PointData>\n<Points>\n"
+         "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec<3>& x : s.nodes)
+    out << format_real(x[0]) << ' ' << format_real(x[1]) << ' ' << format_real(x[2]) << '\n';
+  out << "</DataArray>\n</Points>\n<Cells>\n"
+         "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t n = 0; n < nodes; ++n) out << n << '\n';
+  for (const auto& [a, b] : s.edges) out << a << ' ' << b << '\n';
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t c = 1; c <= nodes; ++c) out << c << '\n';
+  for (std::size_t c = 1; c <= lines; ++c) out << nodes + 2 * c << '\n';
+  // VTK_VERTEX is 1, VTK_LINE 3.
+  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t n = 0; n < nodes; ++n) out << "1\n";
+  for (std::size_t e = 0; e < lines; ++e) out << "3\n";
+  out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+}  // namespace cdf
