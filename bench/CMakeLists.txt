@@ -28,3 +28,7 @@ if(CGAL_FOUND)
   target_compile_definitions(cdf_voronoi_bench PRIVATE CDF_HAVE_CGAL)
   target_link_libraries(cdf_voronoi_bench PRIVATE CGAL::CGAL)
 endif()
+
+add_executable(cdf_offset_surface_bench algorithms/offset_surface_bench.cpp)
+target_link_libraries(cdf_offset_surface_bench PRIVATE cdf::dim3 benchmark::benchmark cdf_warnings)
+target_include_directories(cdf_offset_surface_bench PRIVATE ${PROJECT_SOURCE_DIR})

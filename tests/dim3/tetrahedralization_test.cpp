@@ -1,0 +1,111 @@
+// The exact 3D Delaunay tetrahedralisation against CGAL's on inputs in general position (the
+// same edges), and on co-spherical lattices by the properties any valid one has: positive
+// tetrahedra filling the hull, and empty circumspheres.
+#include "dim3/tetrahedralization.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <numeric>
+#include <random>
+
+#include "core/robust_predicates.h"
+#include "dim3/generators.h"
+#include "tests/dim3/cgal_delaunay.h"
+#include "tests/point_sets.h"
+
+namespace cdf {
+namespace {
+
+std::vector<std::uint32_t> identity(std::size_t n) {
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  return order;
+}
+
+std::vector<Vec<3>> coords(const PointSet<3>& points) {
+  return {points.coords().begin(), points.coords().end()};
+}
+
+/// Every tetrahedron positive with no site strictly inside its sphere, and their volumes add up
+/// to `hull_volume`: a Delaunay tetrahedralisation.
+void expect_delaunay(std::span<const Vec<3>> sites, const Tetrahedralization& t,
+                     double hull_volume) {
+  double volume = 0;
+  for (const auto& v : t.tetrahedra) {
+    const std::array<Vec<3>, 4> s{sites[v[0]], sites[v[1]], sites[v[2]], sites[v[3]]};
+    ASSERT_EQ(orientation<3>(s), 1);
+    volume += std::abs((s[0] - s[3]).dot((s[1] - s[3]).cross(s[2] - s[3]))) / 6;
+    for (const Vec<3>& x : sites) ASSERT_LE(lifted_sign<3>(s, x), 0);
+  }
+  EXPECT_NEAR(volume, hull_volume, 1e-9 * hull_volume);
+}
+
+TEST(Tetrahedralization, SameEdgesAsCgalInGeneralPosition) {
+  const std::vector<std::pair<std::string, PointSet<3>>> inputs = {
+      {"uniform 5", test::uniform<3>(5, 1)},
+      {"uniform 200", test::uniform<3>(200, 2)},
+      {"uniform 5000", test::uniform<3>(5000, 3)},
+      {"clustered 5000", test::clustered<3>(5000, 4)},
+      {"sphere 2000", test::on_sphere<3>(2000, 5)},
+      {"fibonacci sphere", sphere_points(Vec<3>::Constant(0.5), 0.4, 3000)}};
+  for (const auto& [name, points] : inputs) {
+    SCOPED_TRACE(name);
+    const std::vector<Vec<3>> sites = coords(points);
+    std::vector<std::uint32_t> order = identity(sites.size());
+    std::shuffle(order.begin(), order.end(), std::mt19937(7));
+    EXPECT_EQ(delaunay_tetrahedralization(sites, order).edges, test::cgal_delaunay_edges(sites));
+  }
+}
+
+TEST(Tetrahedralization, CoSphericalLatticesGetAValidOne) {
+  for (const int n : {2, 3, 6}) {
+    std::vector<Vec<3>> sites;
+    for (int x = 0; x < n; ++x)
+      for (int y = 0; y < n; ++y)
+        for (int z = 0; z < n; ++z) sites.emplace_back(x, y, z);
+    for (const bool shuffled : {false, true}) {
+      std::vector<std::uint32_t> order = identity(sites.size());
+      if (shuffled) std::shuffle(order.begin(), order.end(), std::mt19937(n));
+      const Tetrahedralization t = delaunay_tetrahedralization(sites, order);
+      expect_delaunay(sites, t, std::pow(n - 1, 3));
+      // Every lattice edge of unit length is a Delaunay edge of any valid tetrahedralisation.
+      std::size_t unit = 0;
+      for (const auto& [a, b] : t.edges) unit += (sites[a] - sites[b]).squaredNorm() == 1;
+      EXPECT_EQ(unit, std::size_t(3 * n * n * (n - 1)));
+    }
+  }
+}
+
+TEST(Tetrahedralization, CoSphericalAndCoplanarNeighbours) {
+  // The 8 corners of a cube and its centre, then points on the cube's faces (co-planar with
+  // hull faces, on circumcircles) and on its edges.
+  std::vector<Vec<3>> sites;
+  for (int k = 0; k < 8; ++k) sites.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  sites.emplace_back(0.5, 0.5, 0.5);
+  sites.emplace_back(0.5, 0.5, 0);
+  sites.emplace_back(0.5, 0, 0);
+  sites.emplace_back(1, 0.25, 0.75);
+  sites.emplace_back(2, 0, 0);  // on the line of a hull edge, outside it
+  sites.emplace_back(0, 2, 0);
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::vector<std::uint32_t> order = identity(sites.size());
+    std::shuffle(order.begin(), order.end(), std::mt19937(seed));
+    if (first_spanning_sites(sites, order).empty()) continue;
+    const Tetrahedralization t = delaunay_tetrahedralization(sites, order);
+    // The hull: the unit cube and a pyramid of volume 1/3 over each face the outer two see.
+    expect_delaunay(sites, t, 1 + 2.0 / 3);
+  }
+}
+
+TEST(Tetrahedralization, CoplanarSitesHaveNoSpanningFour) {
+  std::vector<Vec<3>> sites;
+  for (int k = 0; k < 20; ++k) sites.emplace_back(k % 5, k / 5, 0.25 * (k % 5) + 0.5 * (k / 5));
+  EXPECT_TRUE(first_spanning_sites(sites, identity(sites.size())).empty());
+  const std::vector<Vec<3>> line = {Vec<3>(0, 0, 0), Vec<3>(1, 1, 1), Vec<3>(2, 2, 2),
+                                    Vec<3>(0, 0, 1)};
+  EXPECT_TRUE(first_spanning_sites(line, identity(4)).empty());
+}
+
+}  // namespace
+}  // namespace cdf
