@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/stopwatch.h"
 #include "core/errors.h"
 #include "core/leaf_adjacency.h"
 #include "core/levels.h"
 #include "core/predicates.h"
 #include "core/root.h"
+#include "core/stopwatch.h"
 #include "dim2/edge_collapse.h"
 #include "dim2/offset_contours.h"
 

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/stopwatch.h"
 #include "core/field.h"
 #include "core/refine.h"
+#include "core/stopwatch.h"
 #include "dim2/merged_regions.h"
 #include "dim2/normal_correspondences.h"
 #include "dim2/planar_subdivision.h"

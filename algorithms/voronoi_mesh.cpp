@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/distinct_sites.h"
 #include "core/dominance.h"
 #include "core/errors.h"
 #include "core/predicates.h"
@@ -30,47 +31,6 @@ bool lexicographic(const Vec<2>& a, const Vec<2>& b) {
 
 std::uint64_t key(std::uint32_t a, std::uint32_t b) {
   return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-}
-
-/// The distinct sites (along the Morton curve), each duplicate mapped to the first input site at
-/// its position.
-struct Distinct {
-  std::vector<Vec<2>> coords;
-  std::vector<std::uint32_t> input_index;  ///< per distinct site
-  std::vector<std::uint32_t> of_input;     ///< per input site, its distinct site
-};
-
-Distinct distinct_sites(std::span<const Vec<2>> sites) {
-  // Numbered along the Morton curve of their positions, sites near in the plane are near in
-  // memory for every phase that follows; one sort by curve, position and index also brings
-  // each run of duplicates together, the first input index leading.
-  Box<2> box{sites[0], sites[0]};
-  for (const Vec<2>& x : sites) box = {box.lo.cwiseMin(x), box.hi.cwiseMax(x)};
-  const double top = std::ldexp(1.0, 31) - 1;
-  const double scale = (top + 1) / std::max((box.hi - box.lo).maxCoeff(), 1e-300);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> curve(sites.size());
-  for (std::uint32_t i = 0; i < sites.size(); ++i) {
-    const Vec<2> t = ((sites[i] - box.lo) * scale).cwiseMin(top);
-    curve[i] = {morton_key<2>({std::uint32_t(t.x()), std::uint32_t(t.y())}), i};
-  }
-  std::sort(curve.begin(), curve.end(), [&](const auto& a, const auto& b) {
-    if (a.first != b.first) return a.first < b.first;
-    const Vec<2>&x = sites[a.second], &y = sites[b.second];
-    return x != y ? lexicographic(x, y) : a.second < b.second;
-  });
-  Distinct d;
-  d.of_input.resize(sites.size());
-  for (std::size_t k = 0; k < curve.size(); ++k) {
-    const std::uint32_t i = curve[k].second;
-    if (k > 0 && sites[i] == sites[curve[k - 1].second]) {
-      d.of_input[i] = d.of_input[curve[k - 1].second];
-      continue;
-    }
-    d.of_input[i] = static_cast<std::uint32_t>(d.coords.size());
-    d.coords.push_back(sites[i]);
-    d.input_index.push_back(i);
-  }
-  return d;
 }
 
 /// The edges found so far, as keys in one open-addressed table (key 0, the pair 0-0, never
@@ -333,7 +293,7 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   Stopwatch clock;
   PhaseSeconds seconds;
   VoronoiCounts counts;
-  Distinct distinct = distinct_sites(input);
+  DistinctSites<2> distinct = distinct_sites<2>(input);
   counts.duplicates = input.size() - distinct.coords.size();
   if (distinct.coords.size() < 3)
     throw InputError("needs at least 3 distinct sites, got " +

@@ -12,8 +12,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/stopwatch.h"
 #include "core/field.h"
+#include "core/stopwatch.h"
 #include "dim2/ghost_points.h"
 #include "dim2/poly_io.h"
 

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "algorithms/voronoi_edges_3d.h"
 #include "algorithms/voronoi_mesh.h"
 #include "apps/command_line.h"
 #include "apps/commands.h"
@@ -16,29 +17,47 @@ constexpr const char* usage =
     "usage: cdfmesh voronoi --points FILE [--dim 2] [--poly FILE] [--root X0,Y0,SIDE]\n"
     "                       --out-edges FILE [--out-svg FILE [--svg-quadtree]]\n"
     "                       [--out-vtu FILE] [--out-stats FILE] [--max-leaves N]\n"
+    "       cdfmesh voronoi --points FILE --dim 3 [--root X0,Y0,Z0,SIDE] --out-edges FILE\n"
+    "                       [--out-vtu FILE] [--out-stats FILE]\n"
     "Voronoi-dual meshing (thesis 4.2): the exact Delaunay triangulation of the sites, found\n"
     "by an adaptive search for Voronoi edges. With --poly, oriented boundary segments (the\n"
     "domain on their left) make holes, blocked by ghost points; .poly vertices at a site's\n"
-    "position are that site, others are new sites numbered after the points.";
+    "position are that site, others are new sites numbered after the points. In 3D (thesis\n"
+    "6.2), the exact Delaunay edges and tetrahedra of the sites.";
+
+/// The 3D edges (thesis 6.2): no holes or pictures in space.
+int run_voronoi_3d(const po::variables_map& vm) {
+  for (const char* planar : {"poly", "out-svg", "svg-quadtree", "max-leaves"})
+    if (vm.count(planar))
+      throw InputError(std::string("--") + planar + ": not available with --dim 3");
+  std::optional<Cube<3>> root;
+  if (vm.count("root")) root = parse_root<3>(get(vm, "root"));
+  const PointSet<3> points = read_points_file<3>(get(vm, "points"));
+  const VoronoiEdges3d mesh = voronoi_edges_3d(points.coords(), root);
+  write_voronoi(
+      mesh, points.coords(),
+      {get(vm, "out-edges"), "", get(vm, "out-vtu"), get(vm, "out-stats"), false, std::nullopt});
+  std::cout << voronoi_summary(mesh) << " -> " << get(vm, "out-edges") << "\n";
+  return 0;
+}
 
 }  // namespace
 
 int run_voronoi(const std::vector<std::string>& args) {
   po::options_description o("voronoi options");
   o.add_options()("points", po::value<std::string>()->required(), "sites file")(
-      "dim", po::value<std::string>(), "2 (3D Voronoi edges are not built yet)")(
+      "dim", po::value<std::string>(), "2 (default) or 3")(
       "poly", po::value<std::string>(), "Triangle .poly file of oriented hole boundaries")(
-      "root", po::value<std::string>(), "root square X0,Y0,SIDE (default: around the sites)")(
+      "root", po::value<std::string>(), "root X0,Y0[,Z0],SIDE (default: around the sites)")(
       "out-edges", po::value<std::string>()->required(), "Delaunay edges CSV (i,j)")(
       "out-svg", po::value<std::string>(), "picture of sites, ghosts and edges")(
       "svg-quadtree", "with --out-svg: draw the quadtree's leaves too")(
-      "out-vtu", po::value<std::string>(), "triangles as a VTK unstructured grid")(
+      "out-vtu", po::value<std::string>(), "triangles (3D: tetrahedra) as a VTK unstructured grid")(
       "out-stats", po::value<std::string>(), "counts and seconds per phase (JSON)")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)");
   po::variables_map vm;
   if (!parse(args, o, vm, usage)) return 0;
-  if (get_dim(vm) != 2)
-    throw InputError("--dim 3: Voronoi edges in 3D are not available yet; use --dim 2");
+  if (get_dim(vm) == 3) return run_voronoi_3d(vm);
   VoronoiJob job;
   if (vm.count("root")) job.root = parse_root<2>(get(vm, "root"));
   job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));

@@ -5,6 +5,7 @@
 #include "apps/staged_output.h"
 #include "core/edges_io.h"
 #include "dim2/voronoi_io.h"
+#include "dim3/tetrahedra_vtu.h"
 
 namespace cdf::app {
 
@@ -35,6 +36,29 @@ void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const Vor
     out << "\n}\n";
   }
   staged.commit();
+}
+
+void write_voronoi(const VoronoiEdges3d& mesh, std::span<const Vec<3>> sites,
+                   const VoronoiPaths& paths) {
+  StagedOutput staged;
+  if (!paths.edges.empty()) write_edges_csv(mesh.edges, staged.open(paths.edges));
+  if (!paths.vtu.empty()) write_tetrahedra_vtu(sites, mesh.tetrahedra, staged.open(paths.vtu));
+  if (!paths.stats.empty()) {
+    std::ostream& out = staged.open(paths.stats);
+    out << "{\n  \"sites\": " << sites.size() << ",\n  \"duplicates\": " << mesh.duplicates
+        << ",\n  \"edges\": " << mesh.edges.size()
+        << ",\n  \"tetrahedra\": " << mesh.tetrahedra.size() << ",\n  \"seconds\": ";
+    write_seconds_json(mesh.seconds, out);
+    out << "\n}\n";
+  }
+  staged.commit();
+}
+
+std::string voronoi_summary(const VoronoiEdges3d& mesh) {
+  std::string s = std::to_string(mesh.site_count) + " sites, " + std::to_string(mesh.edges.size()) +
+                  " edges, " + std::to_string(mesh.tetrahedra.size()) + " tetrahedra";
+  if (mesh.duplicates) s += ", " + std::to_string(mesh.duplicates) + " duplicates merged";
+  return s;
 }
 
 std::string voronoi_summary(const VoronoiMesh& mesh) {

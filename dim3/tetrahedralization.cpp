@@ -33,7 +33,7 @@ class Builder {
   explicit Builder(std::span<const Vec<3>> sites) : sites_(sites) {}
 
   void start(std::array<std::uint32_t, 4> f) {
-    if (orient(f) < 0) std::swap(f[0], f[1]);
+    if (orientation_of(f) < 0) std::swap(f[0], f[1]);
     tets_.push_back({f, {none, none, none, none}});
     for (int i = 0; i < 4; ++i) {
       // The face opposite f[i] seen from beyond: f[i] becomes the vertex at infinity, and a
@@ -77,27 +77,39 @@ class Builder {
     Tetrahedralization out;
     for (std::size_t t = 0; t < tets_.size(); ++t) {
       const auto& v = tets_[t].v;
-      if (dead_[t] || std::find(v.begin(), v.end(), infinite) != v.end()) continue;
-      out.tetrahedra.push_back(v);
-      for (int a = 0; a < 4; ++a)
-        for (int b = a + 1; b < 4; ++b)
-          out.edges.push_back({std::min(v[a], v[b]), std::max(v[a], v[b])});
+      if (!dead_[t] && std::find(v.begin(), v.end(), infinite) == v.end())
+        out.tetrahedra.push_back(v);
     }
-    std::sort(out.edges.begin(), out.edges.end());
-    out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
+    // Each edge is in several tetrahedra: bucketed by its lower site, then each short bucket
+    // sorted and made unique.
+    std::vector<std::uint32_t> begin(sites_.size() + 1, 0);
+    const auto for_each_edge = [&](auto&& visit) {
+      for (const auto& v : out.tetrahedra)
+        for (int a = 0; a < 4; ++a)
+          for (int b = a + 1; b < 4; ++b) visit(std::min(v[a], v[b]), std::max(v[a], v[b]));
+    };
+    for_each_edge([&](std::uint32_t lo, std::uint32_t) { ++begin[lo + 1]; });
+    for (std::size_t i = 0; i < sites_.size(); ++i) begin[i + 1] += begin[i];
+    std::vector<std::uint32_t> upper(begin.back()), fill(begin.begin(), begin.end() - 1);
+    for_each_edge([&](std::uint32_t lo, std::uint32_t hi) { upper[fill[lo]++] = hi; });
+    for (std::uint32_t lo = 0; lo < sites_.size(); ++lo) {
+      const auto first = upper.begin() + begin[lo], last = upper.begin() + begin[lo + 1];
+      std::sort(first, last);
+      for (auto it = first; it != last; ++it)
+        if (it == first || *it != *(it - 1)) out.edges.push_back({lo, *it});
+    }
     return out;
   }
 
  private:
-  int orient(const std::array<std::uint32_t, 4>& v) const {
-    return orientation<3>({sites_[v[0]], sites_[v[1]], sites_[v[2]], sites_[v[3]]});
+  int orientation_of(const std::array<std::uint32_t, 4>& v) const {
+    return cdf::orient(sites_[v[0]], sites_[v[1]], sites_[v[2]], sites_[v[3]]);
   }
 
   /// The orientation of t with vertex i moved to p: negative when p lies beyond face i.
   int orient_replaced(const Tet& t, int i, const Vec<3>& p) const {
-    std::array<Vec<3>, 4> x;
-    for (int k = 0; k < 4; ++k) x[k] = k == i ? p : sites_[t.v[k]];
-    return orientation<3>(x);
+    const auto at = [&](int k) -> const Vec<3>& { return k == i ? p : sites_[t.v[k]]; };
+    return cdf::orient(at(0), at(1), at(2), at(3));
   }
 
   int infinite_index(const Tet& t) const {
@@ -110,8 +122,7 @@ class Builder {
     const Tet& tet = tets_[t];
     const int k = infinite_index(tet);
     if (k < 0) {
-      return lifted_sign<3>(
-                 {sites_[tet.v[0]], sites_[tet.v[1]], sites_[tet.v[2]], sites_[tet.v[3]]}, p) > 0;
+      return lifted(sites_[tet.v[0]], sites_[tet.v[1]], sites_[tet.v[2]], sites_[tet.v[3]], p) > 0;
     }
     // Beyond the hull face; on its plane, inside its circumcircle, which is where the finite
     // tetrahedron behind the face has p inside its sphere.
@@ -172,10 +183,11 @@ class Builder {
       // The faces through p pair up across the two vertices they share besides p.
       for (int j = 0; j < 4; ++j) {
         if (j == i) continue;
-        std::array<std::uint32_t, 2> key{};
+        std::array<std::uint32_t, 2> shared{};
         for (int k = 0, m = 0; k < 4; ++k)
-          if (k != i && k != j) key[m++] = tets_[id].v[k];
-        if (key[0] > key[1]) std::swap(key[0], key[1]);
+          if (k != i && k != j) shared[m++] = tets_[id].v[k];
+        const std::uint64_t key =
+            (std::uint64_t{std::min(shared[0], shared[1])} << 32) | std::max(shared[0], shared[1]);
         const auto match = std::find_if(open_.begin(), open_.end(),
                                         [&](const OpenFace& f) { return f.key == key; });
         if (match == open_.end()) {
@@ -219,7 +231,7 @@ class Builder {
   }
 
   struct OpenFace {
-    std::array<std::uint32_t, 2> key;
+    std::uint64_t key;  ///< the two vertices besides p, lower first
     std::uint32_t tet;
     int face;
   };

@@ -191,5 +191,52 @@ TEST(RobustPredicatesTest2D, InlineOrientAgreesWithTheExactPredicate) {
   EXPECT_EQ(orient(Vec<2>::Zero(), tiny, tinier), orientation<2>({Vec<2>::Zero(), tiny, tinier}));
 }
 
+TEST(RobustPredicatesTest3D, InlineOrientAndLiftedAgreeWithTheExactPredicates) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_int_distribution<int> exponent(-40, 40);
+  const auto random = [&](double scale) -> Vec<3> {
+    return Vec<3>(u(rng), u(rng), u(rng)) * scale;
+  };
+  for (int t = 0; t < 20000; ++t) {
+    const double scale = std::ldexp(1.0, exponent(rng));
+    const Vec<3> a = random(scale), b = random(scale), c = random(scale);
+    // On the plane of a, b, c (up to rounding), a few ulps off it, or anywhere.
+    Vec<3> d = a + u(rng) * (b - a) + u(rng) * (c - a);
+    if (t % 3 == 1) d.z() = std::nextafter(d.z(), HUGE_VAL);
+    if (t % 3 == 2) d = random(scale);
+    ASSERT_EQ(orient(a, b, c, d), orientation<3>({a, b, c, d})) << t;
+    if (orientation<3>({a, b, c, d}) <= 0) continue;
+    // On the sphere of a, b, c, d (up to rounding), an ulp off it, or anywhere.
+    const Vec<3> centre = (a + b + c + d) / 4;
+    const std::array<Vec<3>, 4> s{a, b, c, d};
+    Vec<3> e = a;
+    if (t % 2 == 0) {
+      e = random(scale);
+    } else {
+      // A point of the sphere through four points on a sphere of known centre.
+      const Vec<3> v(g(rng), g(rng), g(rng));
+      const double r = scale;
+      const std::array<Vec<3>, 4> on{centre + r * Vec<3>(g(rng), g(rng), g(rng)).normalized(),
+                                     centre + r * Vec<3>(g(rng), g(rng), g(rng)).normalized(),
+                                     centre + r * Vec<3>(g(rng), g(rng), g(rng)).normalized(),
+                                     centre + r * Vec<3>(g(rng), g(rng), g(rng)).normalized()};
+      if (orientation<3>(on) <= 0) continue;
+      e = centre + r * v.normalized();
+      e.x() = std::nextafter(e.x(), t % 4 == 1 ? HUGE_VAL : -HUGE_VAL);
+      ASSERT_EQ(lifted(on[0], on[1], on[2], on[3], e), lifted_sign<3>(on, e)) << t;
+    }
+    ASSERT_EQ(lifted(a, b, c, d, e), lifted_sign<3>(s, e)) << t;
+  }
+  // Exact zeros: lattice points on one sphere and on one plane.
+  const Vec<3> o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1), xy(1, 1, 0), xyz(1, 1, 1);
+  EXPECT_EQ(orient(o, x, y, xy), 0);
+  EXPECT_EQ(lifted(o, x, y, z, xyz), 0);
+  EXPECT_EQ(lifted(o, y, x, z, xyz), 0);
+  const Vec<3> tiny(1e-300, 0, 0), tiny2(0, 1e-300, 0), tiny3(0, 0, 1e-300);
+  EXPECT_EQ(orient(o, tiny, tiny2, tiny3), orientation<3>({o, tiny, tiny2, tiny3}));
+}
+
 }  // namespace
 }  // namespace cdf::test
