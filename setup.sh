@@ -8,6 +8,8 @@ cd "$(dirname "$0")"
 
 packages=(cmake g++ make libeigen3-dev libpng-dev libboost-program-options-dev libgtest-dev
           libbenchmark-dev libopenvdb-dev python3 python3-vtk9 gmsh)
+# CGAL (GPL, header-only) is the tests' 3D Delaunay oracle and never part of cdfmesh itself.
+if [ "${1:-}" = test ]; then packages+=(libcgal-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -45,6 +45,29 @@ inline Bounded operator*(const Bounded& a, const Bounded& b) {
                  detail::rounding * std::abs(v)};
 }
 
+namespace detail {
+
+/// The sign of `expression` evaluated on x scaled by 2^-low into integers of type Exact (with
+/// expression templates off: a generic expression returning `a * b - c * d` would otherwise
+/// return a template that refers to its own dead locals).
+template <class Exact, std::size_t N, class Expression>
+int integer_sign(const std::array<double, N>& x, int low, Expression& expression) {
+  std::array<Exact, N> exact;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (x[i] == 0) continue;
+    int e = 0;
+    const double f = std::frexp(x[i], &e);  // x = f 2^e, 0.5 <= |f| < 1
+    // Shifted as a magnitude: checked integers refuse to shift negative values.
+    const auto mantissa = static_cast<long long>(std::ldexp(f, 53));
+    exact[i] = Exact(mantissa < 0 ? -mantissa : mantissa) << (e - 53 - low);
+    if (mantissa < 0) exact[i] = -exact[i];
+  }
+  const Exact v = expression(exact);
+  return v > 0 ? 1 : (v < 0 ? -1 : 0);
+}
+
+}  // namespace detail
+
 /// The sign (+1, 0, -1) of `expression(x)`, exactly, where x are N doubles and the expression
 /// uses only +, - and * on them and on small integer constants.
 /// @pre the polynomial is homogeneous in x (every term of the same degree): the exact stage
@@ -60,26 +83,25 @@ int exact_sign(const std::array<double, N>& x, Expression expression) {
     if (b.value > margin) return 1;
     if (-b.value > margin) return -1;
   }
-  // Expression templates off: a generic expression returning `a * b - c * d` would otherwise
-  // return a template that refers to its own dead locals.
-  using Exact = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<>,
-                                              boost::multiprecision::et_off>;
-  int low = std::numeric_limits<int>::max();
+  int low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
   for (double v : x) {
     if (v == 0) continue;
     int e = 0;
     std::frexp(v, &e);
     low = std::min(low, e - 53);
+    high = std::max(high, e);
   }
-  std::array<Exact, N> exact;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (x[i] == 0) continue;
-    int e = 0;
-    const double f = std::frexp(x[i], &e);  // x = f 2^e, 0.5 <= |f| < 1
-    exact[i] = Exact(static_cast<long long>(std::ldexp(f, 53))) << (e - 53 - low);
-  }
-  const Exact v = expression(exact);
-  return v > 0 ? 1 : (v < 0 ? -1 : 0);
+  // Inputs within a factor 2^11 of each other scale to integers of at most 64 bits, and every
+  // expression here has degree 7 or less: 512 bits on the stack hold it (checked, so an
+  // overflow would throw rather than mislead). Wider spreads take heap integers.
+  using Fixed = boost::multiprecision::number<
+      boost::multiprecision::cpp_int_backend<512, 512, boost::multiprecision::signed_magnitude,
+                                             boost::multiprecision::checked, void>,
+      boost::multiprecision::et_off>;
+  using Heap = boost::multiprecision::number<boost::multiprecision::cpp_int_backend<>,
+                                             boost::multiprecision::et_off>;
+  return high - low <= 64 ? detail::integer_sign<Fixed>(x, low, expression)
+                          : detail::integer_sign<Heap>(x, low, expression);
 }
 
 }  // namespace cdf

@@ -16,7 +16,9 @@ void write_tetrahedra_vtu(std::span<const Vec<3>> sites,
     out << format_real(x[0]) << ' ' << format_real(x[1]) << ' ' << format_real(x[2]) << '\n';
   out << "</DataArray>\n</Points>\n<Cells>\n"
          "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& t : tetrahedra) out << t[0] << ' ' << t[1] << ' ' << t[2] << ' ' << t[3] << '\n';
+  // VTK's tetrahedra have the fourth point on the right-hand normal of the first three, the
+  // opposite of orientation<3>'s positive sign: two vertices swap.
+  for (const auto& t : tetrahedra) out << t[1] << ' ' << t[0] << ' ' << t[2] << ' ' << t[3] << '\n';
   out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   for (std::size_t k = 1; k <= tetrahedra.size(); ++k) out << 4 * k << '\n';
   // VTK_TETRA is 10.

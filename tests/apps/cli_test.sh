@@ -213,7 +213,27 @@ bad "voronoi two sites" "at least 3 distinct sites" $(printf '0 0\n1 1\n1 1\n' >
 bad "voronoi nan" "not a finite number" $(voronoi --points "$work/nan.txt")
 bad "voronoi collinear with a hole" "all lie on one line" $(voronoi --points "$work/line.txt" --poly "$work/line.poly")
 bad "voronoi overlapping holes" "holes may not overlap" $(voronoi --points "$work/p2.txt" --poly "$work/overlap.poly")
-bad "voronoi 3D" "--dim 3" $(voronoi --points "$work/p3.txt" --dim 3)
+# 3D Voronoi edges: the eight corners of a cube (co-spherical) and its centre, one duplicate.
+printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n0.5 0.5 0.5\n1 1 1\n' > "$work/cube.txt"
+if "$cdfmesh" voronoi --dim 3 --points "$work/cube.txt" --out-edges "$work/v3.csv" --out-vtu "$work/v3.vtu" \
+     --out-stats "$work/v3.json" > "$work/v3.out"; then
+  grep -q '9 sites, .* 1 duplicates merged' "$work/v3.out" && pass || fail "3D voronoi summary"
+  head -1 "$work/v3.csv" | grep -qx 'i,j' && pass || fail "3D voronoi edges header"
+  tail -n +2 "$work/v3.csv" | awk -F, '$1 >= $2 || $1 > 8 || $2 > 8 { bad = 1 } END { exit bad }' && pass || fail "3D voronoi edges use first indices, i < j"
+  tail -n +2 "$work/v3.csv" | sort -t, -k1,1n -k2,2n -c && pass || fail "3D voronoi edges sorted"
+  # The centre joins all eight corners; the twelve cube edges are there; twelve tetrahedra.
+  [ "$(grep -c ',8$' "$work/v3.csv")" -eq 8 ] && pass || fail "3D voronoi centre edges"
+  /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['tetrahedra'] == 12 and s['duplicates'] == 1" "$work/v3.json" && pass || fail "3D voronoi stats"
+  grep -q 'NumberOfCells="12"' "$work/v3.vtu" && pass || fail "3D voronoi vtu"
+else
+  fail "3D voronoi run"
+fi
+printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n0.5 0.5 0\n' > "$work/flat3.txt"
+bad "3D voronoi coplanar" "all lie on one plane" $(voronoi --dim 3 --points "$work/flat3.txt")
+bad "3D voronoi three sites" "at least 4 distinct sites, got 3" $(printf '0 0 0\n1 0 0\n0 1 0\n0 1 0\n' > "$work/three3.txt"; voronoi --dim 3 --points "$work/three3.txt")
+bad "3D voronoi nan" "nan3.txt:2" $(printf "0 0 0\n0 nan 1\n" > "$work/nan3.txt"; voronoi --dim 3 --points "$work/nan3.txt")
+bad "3D voronoi poly" "--poly: not available with --dim 3" $(voronoi --dim 3 --points "$work/cube.txt" --poly "$work/line.poly")
+bad "3D voronoi root" "site 1 lies outside the root" $(voronoi --dim 3 --points "$work/cube.txt" --root 0,0,0,0.99)
 
 # 3D offset surfaces, from points and from STL and OBJ meshes.
 printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' > "$work/tri.stl"

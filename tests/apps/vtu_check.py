@@ -2,6 +2,7 @@
 and checks cells, types and data against the CSV files of the same run.
 Usage: vtu_check.py PATH/TO/cdfmesh"""
 import csv
+import json
 import subprocess
 import sys
 import tempfile
@@ -85,6 +86,28 @@ def check_offsets(cdfmesh, work):
     assert {int(r["level"]) for r in nodes} == {0, 1, 2}
 
 
+def check_tetrahedra(cdfmesh, work, p3):
+    """The 3D Delaunay tetrahedra: VTK_TETRA cells over every site, as many as stats.json says."""
+    vtu, stats = work / "tets.vtu", work / "tets.json"
+    subprocess.run([cdfmesh, "voronoi", "--dim", "3", "--points", str(p3), "--out-edges",
+                    str(work / "tets.csv"), "--out-vtu", str(vtu), "--out-stats", str(stats)],
+                   check=True, stdout=subprocess.DEVNULL)
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(vtu))
+    reader.Update()
+    grid = reader.GetOutput()
+    tetrahedra = json.loads(stats.read_text())["tetrahedra"]
+    assert grid.GetNumberOfCells() == tetrahedra > 0, (grid.GetNumberOfCells(), tetrahedra)
+    assert grid.GetNumberOfPoints() == len(p3.read_text().splitlines())
+    volume = 0.0
+    for k in range(tetrahedra):
+        assert grid.GetCellType(k) == vtk.VTK_TETRA
+        ids = grid.GetCell(k).GetPointIds()
+        a, b, c, d = (grid.GetPoint(ids.GetId(i)) for i in range(4))
+        volume += vtk.vtkTetra.ComputeVolume(a, b, c, d)
+    assert volume > 0, volume
+
+
 def main():
     cdfmesh = sys.argv[1]
     with tempfile.TemporaryDirectory() as tmp:
@@ -96,7 +119,8 @@ def main():
         check(cdfmesh, work, 3, p3, ["--min-leaf", "0.1", "--levels", "0.2"])
         check_mesh(cdfmesh, work)
         check_offsets(cdfmesh, work)
-    print("4 passed, 0 failed")
+        check_tetrahedra(cdfmesh, work, p3)
+    print("5 passed, 0 failed")
 
 
 main()
