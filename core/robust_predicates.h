@@ -92,12 +92,16 @@ inline int lifted(const Vec<3>& a, const Vec<3>& b, const Vec<3>& c, const Vec<3
   const double dlift = dex * dex + dey * dey + dez * dez;
   const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
   const double az = std::abs(aez), bz = std::abs(bez), cz = std::abs(cez), dz = std::abs(dez);
-  const double ab_ = std::abs(aexbey) + std::abs(bexaey), bc_ = std::abs(bexcey) + std::abs(cexbey);
-  const double cd_ = std::abs(cexdey) + std::abs(dexcey), da_ = std::abs(dexaey) + std::abs(aexdey);
-  const double ac_ = std::abs(aexcey) + std::abs(cexaey), bd_ = std::abs(bexdey) + std::abs(dexbey);
-  const double permanent =
-      (cd_ * bz + bd_ * cz + bc_ * dz) * alift + (da_ * cz + ac_ * dz + cd_ * az) * blift +
-      (ab_ * dz + bd_ * az + da_ * bz) * clift + (bc_ * az + ac_ * bz + ab_ * cz) * dlift;
+  const double ab_plus = std::abs(aexbey) + std::abs(bexaey),
+               bc_plus = std::abs(bexcey) + std::abs(cexbey);
+  const double cd_plus = std::abs(cexdey) + std::abs(dexcey),
+               da_plus = std::abs(dexaey) + std::abs(aexdey);
+  const double ac_plus = std::abs(aexcey) + std::abs(cexaey),
+               bd_plus = std::abs(bexdey) + std::abs(dexbey);
+  const double permanent = (cd_plus * bz + bd_plus * cz + bc_plus * dz) * alift +
+                           (da_plus * cz + ac_plus * dz + cd_plus * az) * blift +
+                           (ab_plus * dz + bd_plus * az + da_plus * bz) * clift +
+                           (bc_plus * az + ac_plus * bz + ab_plus * cz) * dlift;
   const double bound = 1.7763568394002532e-15 * permanent;  // (16 + 224 eps) eps
   if (permanent > 1e-280) {
     if (det > bound) return 1;

@@ -46,7 +46,7 @@ TriangleMesh read_binary(const std::string& bytes, std::uint32_t count, const st
     std::array<std::uint32_t, 3> tri{};
     for (int v = 0; v < 3; ++v) {
       std::array<float, 3> xyz{};
-      std::memcpy(xyz.data(), record + 12 + 12 * v, sizeof xyz);
+      std::memcpy(xyz.data(), record + 12 + std::ptrdiff_t{12} * v, sizeof xyz);
       for (float c : xyz)
         if (!std::isfinite(c))
           throw InputError(name + ": triangle " + std::to_string(t + 1) +
