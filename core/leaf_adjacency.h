@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "core/neighbours.h"
@@ -19,13 +20,22 @@ class LeafAdjacency {
     Contact contact;     ///< face or corner
   };
 
-  explicit LeafAdjacency(const Tree<D>& tree)
+  explicit LeafAdjacency(const Tree<D>& tree) : LeafAdjacency(tree, Neighbourhood::all, nullptr) {}
+
+  /// Only the neighbours of `kind`, and only of the leaves `wanted` says (every leaf if null;
+  /// the others get none): walks that need a few leaves' faces skip most of the work.
+  template <class Wanted>
+  LeafAdjacency(const Tree<D>& tree, Neighbourhood kind, const Wanted& wanted)
       : leaves_(tree.leaves()), dense_(tree.size(), none), begin_{0} {
     for (std::uint32_t i = 0; i < leaves_.size(); ++i) dense_[index(leaves_[i])] = i;
     std::vector<NodeId> found;
     for (const NodeId leaf : leaves_) {
       found.clear();
-      neighbours(tree, leaf, Neighbourhood::all, found);
+      if constexpr (std::is_null_pointer_v<Wanted>) {
+        neighbours(tree, leaf, kind, found);
+      } else if (wanted(leaf)) {
+        neighbours(tree, leaf, kind, found);
+      }
       for (const NodeId m : found) list_.push_back({dense_[index(m)], contact(tree, leaf, m)});
       begin_.push_back(static_cast<std::uint32_t>(list_.size()));
     }

@@ -26,10 +26,16 @@ OffsetSurfaces offset_surfaces(const PointSet<3>& input, const OffsetSurfaceJob&
   options.subsamples = job.subsamples;
   options.max_leaves = job.max_leaves;
   options.progress = job.progress;
-  Field<3> field = refine_root_down(*points, root, options, CrossesLevel(levels));
-  const LeafAdjacency<3> adjacency(field.tree());
-  const NearestCandidates<3> nearest(field, adjacency);
+  const CrossesLevel holds(levels);
+  Field<3> field = refine_root_down(*points, root, options, holds);
   PhaseSeconds seconds{{"refine", clock.lap()}};
+  // Nodes, and so joins, are only in leaves holding a level (the surface's hold points).
+  const LeafAdjacency<3> adjacency(field.tree(), Neighbourhood::face, [&](NodeId leaf) {
+    const Node<3>& node = field.tree().node(leaf);
+    return holds(CellView<3>{node, {field.dmin2(leaf), field.dmax2(leaf)}, {}, field.tree()});
+  });
+  const NearestCandidates<3> nearest(field, adjacency);
+  seconds.emplace_back("neighbours", clock.lap());
 
   OffsetSurfaces out{std::move(points), std::move(levels), std::move(field), {}, {}, {}, {}, {}};
   const PointSet<3>& surface = *out.points;

@@ -1,8 +1,9 @@
 // 3D point generation (thesis 6.1), single thread: the field refined about one offset level at
 // four finest leaves from the surface, and the offset surfaces' nodes, for 10k to 1M points on
 // a sphere and a torus of diameter 1 at finest leaf D/256 and D/512 (subsamples 2). One
-// iteration each: the largest take a minute. Counters: leaves, nodes, the two phases' seconds,
-// ns per leaf of the refinement, and the field's bytes per leaf (nodes and candidate lists).
+// iteration each: the largest take a minute. Counters: leaves, nodes, the seconds of the
+// refinement and of everything after it (neighbours, nodes, joins, wall distances), ns per leaf
+// of the refinement, and the field's bytes per leaf (nodes and candidate lists).
 #include <benchmark/benchmark.h>
 
 #include "core/errors.h"
@@ -34,7 +35,9 @@ void BM_OffsetSurfaces(benchmark::State& state, bool torus) {
       state.counters["leaves"] = leaves;
       state.counters["nodes"] = double(s.nodes.size());
       state.counters["refine_s"] = s.seconds[0].second;
-      state.counters["nodes_s"] = s.seconds[1].second + s.seconds[2].second;
+      double after = 0;
+      for (std::size_t k = 1; k < s.seconds.size(); ++k) after += s.seconds[k].second;
+      state.counters["nodes_s"] = after;
       state.counters["ns_per_leaf"] = s.seconds[0].second * 1e9 / leaves;
       state.counters["bytes_per_leaf"] = double(s.field.bytes()) / leaves;
     } catch (const LimitError& e) {
