@@ -55,6 +55,7 @@ std::vector<std::pair<std::string, std::string>> list_cases() {
   for (const Entry& e : registry()) out.emplace_back(e.name, e.make().description);
   for (auto& entry : list_surface_cases()) out.push_back(std::move(entry));
   for (auto& entry : list_voronoi_cases()) out.push_back(std::move(entry));
+  for (auto& entry : list_offset_cases()) out.push_back(std::move(entry));
   return out;
 }
 

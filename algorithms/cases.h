@@ -12,6 +12,8 @@
 #include "core/point_set.h"
 #include "dim2/png_io.h"
 #include "dim2/poly_io.h"
+#include "dim3/offset_surfaces.h"
+#include "dim3/triangle_mesh.h"
 
 namespace cdf {
 
@@ -46,6 +48,16 @@ struct VoronoiCase {
   std::optional<Box<2>> window;  ///< the close view the picture shows, if not the root
 };
 
+/// A 3D point-generation case (thesis 6.1): surface points, the job, and the triangle mesh they
+/// were sampled from, if any (written as input.obj, so `surface --dim 3 --mesh` can redo it).
+struct OffsetCase {
+  std::string name;
+  std::string description;
+  PointSet<3> points;
+  OffsetSurfaceJob job;
+  std::optional<TriangleMesh> mesh;
+};
+
 /// Names and one-line descriptions of every case, in listing order.
 std::vector<std::pair<std::string, std::string>> list_cases();
 
@@ -62,5 +74,10 @@ bool is_voronoi_case(const std::string& name);
 std::vector<std::pair<std::string, std::string>> list_voronoi_cases();
 /// @throw InputError naming the unknown case
 VoronoiCase voronoi_case(const std::string& name);
+
+bool is_offset_case(const std::string& name);
+std::vector<std::pair<std::string, std::string>> list_offset_cases();
+/// @throw InputError naming the unknown case
+OffsetCase offset_case(const std::string& name);
 
 }  // namespace cdf

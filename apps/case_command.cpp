@@ -61,6 +61,29 @@ int run_voronoi_case(const std::string& name, const std::filesystem::path& dir) 
   return 0;
 }
 
+int run_offset_case(const std::string& name, const std::filesystem::path& dir) {
+  OffsetCase c = offset_case(name);
+  Progress progress(c.name);
+  c.job.progress = [&](std::size_t n) { progress(n); };
+  const OffsetSurfaces result = offset_surfaces(c.points, c.job);
+  progress.finish(result.field.tree().leaf_count());
+  write_surface(result, dir.string());
+  StagedOutput staged;
+  if (c.mesh) {
+    write_obj(*c.mesh, staged.open((dir / "input.obj").string()));
+  } else {
+    std::ostream& points = staged.open((dir / "input.csv").string());
+    points << "x,y,z\n";
+    for (const Vec<3>& x : c.points.coords())
+      points << format_real(x[0]) << ',' << format_real(x[1]) << ',' << format_real(x[2]) << '\n';
+  }
+  staged.commit();
+  std::cout << c.name << ": " << result.points->size() << " surface points, "
+            << result.field.tree().leaf_count() << " leaves, " << result.nodes.size()
+            << " nodes -> " << dir.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_case(const std::vector<std::string>& args) {
@@ -90,6 +113,8 @@ int run_case(const std::vector<std::string>& args) {
   if (!vm.count("out")) throw InputError("case: --out DIR is required");
   if (is_voronoi_case(vm["name"].as<std::string>()))
     return run_voronoi_case(vm["name"].as<std::string>(), vm["out"].as<std::string>());
+  if (is_offset_case(vm["name"].as<std::string>()))
+    return run_offset_case(vm["name"].as<std::string>(), vm["out"].as<std::string>());
   if (is_surface_case(vm["name"].as<std::string>()))
     return run_surface_case(vm["name"].as<std::string>(), vm["out"].as<std::string>());
   FieldCase c = field_case(vm["name"].as<std::string>());

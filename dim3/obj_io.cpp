@@ -53,4 +53,12 @@ TriangleMesh read_obj(std::istream& in, const std::string& name) {
   return mesh;
 }
 
+void write_obj(const TriangleMesh& mesh, std::ostream& out) {
+  for (const Vec<3>& v : mesh.vertices)
+    out << "v " << format_real(v[0]) << ' ' << format_real(v[1]) << ' ' << format_real(v[2])
+        << '\n';
+  for (const auto& t : mesh.triangles)
+    out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+}
+
 }  // namespace cdf

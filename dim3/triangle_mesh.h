@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ TriangleMesh read_stl(std::istream& in, const std::string& name);
 /// @throw InputError naming the file and line: a face index out of range, a face of fewer than
 ///        three vertices, a bad number, NaN or infinity, no faces
 TriangleMesh read_obj(std::istream& in, const std::string& name);
+
+/// Writes `v` and `f` lines (1-based) that read_obj reads back to the same mesh, exactly.
+void write_obj(const TriangleMesh& mesh, std::ostream& out);
 
 /// Reads `path` as STL or OBJ by its extension (.stl, .obj, any case).
 /// @throw InputError also for another extension or a file that cannot be opened

@@ -143,6 +143,7 @@ png "$work/blob.png" 6 5 255,255,255,255,255,255,255,0,0,0,255,255,255,0,0,0,0,2
   "$work/m3/stats.json" "$work/m4/stats.json" && pass || fail "--thick adds a point per object pixel"
 "$cdfmesh" case circle --out "$work/c1" > /dev/null && check_mesh "case circle" "$work/c1" || fail "case circle"
 "$cdfmesh" case --list | grep -q '^rectangle-diamond' && pass || fail "case list has the image cases"
+"$cdfmesh" case --list | grep -c -- "-offsets	3D" | grep -qx 3 && pass || fail "case list has the 3D offset cases"
 "$cdfmesh" case naca0012 --out "$work/naca" > /dev/null &&
   "$cdfmesh" surface --poly "$work/naca/input.poly" --levels 0.01,0.02 --min-leaf 0.01 --out "$work/naca2" > /dev/null &&
   check_mesh "a case's input.poly meshes again" "$work/naca2" || fail "a case's input.poly meshes again"
