@@ -35,11 +35,12 @@ void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>&
 }
 
 template <int D>
-NearestCandidates<D>::NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency)
+NearestCandidates<D>::NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency,
+                                        const std::function<bool(NodeId)>& wanted)
     : begin_{0} {
   begin_.reserve(adjacency.size() + 1);
   for (const NodeId leaf : adjacency.leaves()) {
-    narrow_candidates(field, leaf, pool_);
+    if (!wanted || wanted(leaf)) narrow_candidates(field, leaf, pool_);
     begin_.push_back(static_cast<std::uint32_t>(pool_.size()));
   }
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -18,8 +19,10 @@ namespace cdf {
 template <int D>
 class NearestCandidates {
  public:
-  /// For every leaf of the adjacency, in its dense numbering.
-  NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency);
+  /// For every leaf of the adjacency, in its dense numbering; with `wanted`, only for the leaves
+  /// it accepts (the others get an empty list).
+  NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency,
+                    const std::function<bool(NodeId)>& wanted = nullptr);
 
   /// Ascending point indices of dense leaf `leaf`.
   std::span<const PointId> of(std::uint32_t leaf) const {

@@ -29,12 +29,14 @@ OffsetSurfaces offset_surfaces(const PointSet<3>& input, const OffsetSurfaceJob&
   const CrossesLevel holds(levels);
   Field<3> field = refine_root_down(*points, root, options, holds);
   PhaseSeconds seconds{{"refine", clock.lap()}};
-  // Nodes, and so joins, are only in leaves holding a level (the surface's hold points).
-  const LeafAdjacency<3> adjacency(field.tree(), Neighbourhood::face, [&](NodeId leaf) {
+  // Nodes, and so joins and samples, are only in leaves holding a level (the surface's hold
+  // points).
+  const auto holding = [&](NodeId leaf) {
     const Node<3>& node = field.tree().node(leaf);
     return holds(CellView<3>{node, {field.dmin2(leaf), field.dmax2(leaf)}, {}, field.tree()});
-  });
-  const NearestCandidates<3> nearest(field, adjacency);
+  };
+  const LeafAdjacency<3> adjacency(field.tree(), Neighbourhood::face, holding);
+  const NearestCandidates<3> nearest(field, adjacency, holding);
   seconds.emplace_back("neighbours", clock.lap());
 
   OffsetSurfaces out{std::move(points), std::move(levels), std::move(field), {}, {}, {}, {}, {}};
