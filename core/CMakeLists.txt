@@ -3,5 +3,5 @@ cdf_add_library(core
           refine.cpp robust_predicates.cpp root.cpp surface_out.cpp text_fields.cpp tree.cpp
   HEADERS box.h cell_field.h disjoint_sets.h distinct_sites.h dominance.h edges_io.h errors.h exact_sign.h field.h huge_page_allocator.h leaf_adjacency.h leaf_sampler.h levels.h offset_nodes.h leaves_io.h nearest_candidates.h neighbours.h point_io.h
           point_set.h predicates.h query.h random_points.h refine.h robust_predicates.h root.h stopwatch.h surface_out.h text_fields.h tree.h
-          types.h
+          types.h vtu_text.h
   DEPENDS Eigen3::Eigen Boost::headers)

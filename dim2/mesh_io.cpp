@@ -6,6 +6,7 @@
 
 #include "core/robust_predicates.h"
 #include "core/text_fields.h"
+#include "core/vtu_text.h"
 
 namespace cdf {
 void write_nodes_csv(const PolygonMesh& mesh, std::ostream& out) {
@@ -32,20 +33,15 @@ void write_polygons_csv(const PolygonMesh& mesh, std::ostream& out) {
 
 void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distance,
                     std::ostream& out) {
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-         "<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-      << mesh.nodes.size() << "\" NumberOfCells=\"" << mesh.polygon_count()
-      << "\">\n<PointData Scalars=\"level\">\n"
+  begin_unstructured_grid(mesh.nodes.size(), mesh.polygon_count(), out);
+  out << "<PointData Scalars=\"level\">\n"
          "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
   for (const int level : mesh.levels) out << level << '\n';
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
   for (const double d : wall_distance) out << format_real(d) << '\n';
-  out << "</DataArray>\n</PointData>\n<Points>\n"
-         "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec<2>& x : mesh.nodes)
-    out << format_real(x.x()) << ' ' << format_real(x.y()) << " 0\n";
-  out << "</DataArray>\n</Points>\n<Cells>\n"
+  out << "</DataArray>\n</PointData>\n";
+  write_vtu_points<2>(mesh.nodes, out);
+  out << "<Cells>\n"
          "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t p = 0; p < mesh.polygon_count(); ++p) {
     for (std::uint32_t i = mesh.polygon_begin[p]; i < mesh.polygon_begin[p + 1]; ++i)
@@ -56,7 +52,8 @@ void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distan
   for (std::size_t p = 1; p <= mesh.polygon_count(); ++p) out << mesh.polygon_begin[p] << '\n';
   out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t p = 0; p < mesh.polygon_count(); ++p) out << "7\n";
-  out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  out << "</DataArray>\n</Cells>\n";
+  end_unstructured_grid(out);
 }
 
 void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,

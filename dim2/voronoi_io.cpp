@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/text_fields.h"
+#include "core/vtu_text.h"
 #include "dim2/svg_canvas.h"
 
 namespace cdf {
@@ -12,20 +13,10 @@ namespace cdf {
 void write_triangles_vtu(std::span<const Vec<2>> sites,
                          std::span<const std::array<std::uint32_t, 3>> triangles,
                          std::ostream& out) {
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-         "<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-      << sites.size() << "\" NumberOfCells=\"" << triangles.size()
-      << "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec<2>& x : sites) out << format_real(x.x()) << ' ' << format_real(x.y()) << " 0\n";
-  out << "</DataArray>\n</Points>\n<Cells>\n"
-         "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& t : triangles) out << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 1; k <= triangles.size(); ++k) out << 3 * k << '\n';
-  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < triangles.size(); ++k) out << "5\n";
-  out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  begin_unstructured_grid(sites.size(), triangles.size(), out);
+  write_vtu_points<2>(sites, out);
+  write_uniform_cells<3>(triangles, 5, {0, 1, 2}, out);  // VTK_TRIANGLE
+  end_unstructured_grid(out);
 }
 
 void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::ostream& out) {

@@ -1,6 +1,7 @@
 #include "dim3/offset_surface_io.h"
 
 #include "core/text_fields.h"
+#include "core/vtu_text.h"
 
 namespace cdf {
 
@@ -13,20 +14,15 @@ void write_offset_nodes_csv(const OffsetSurfaces& s, std::ostream& out) {
 
 void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& out) {
   const std::size_t nodes = s.nodes.size(), lines = s.edges.size();
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-         "<UnstructuredGrid>\n<Piece NumberOfPoints=\""
-      << nodes << "\" NumberOfCells=\"" << nodes + lines
-      << "\">\n<PointData Scalars=\"level\">\n"
+  begin_unstructured_grid(nodes, nodes + lines, out);
+  out << "<PointData Scalars=\"level\">\n"
          "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
   for (const int level : s.level) out << level << '\n';
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
   for (const double d : s.wall_distance) out << format_real(d) << '\n';
-  out << "</DataArray>\n</PointData>\n<Points>\n"
-         "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec<3>& x : s.nodes)
-    out << format_real(x[0]) << ' ' << format_real(x[1]) << ' ' << format_real(x[2]) << '\n';
-  out << "</DataArray>\n</Points>\n<Cells>\n"
+  out << "</DataArray>\n</PointData>\n";
+  write_vtu_points<3>(s.nodes, out);
+  out << "<Cells>\n"
          "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t n = 0; n < nodes; ++n) out << n << '\n';
   for (const auto& [a, b] : s.edges) out << a << ' ' << b << '\n';
@@ -37,7 +33,8 @@ void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& out) {
   out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (std::size_t n = 0; n < nodes; ++n) out << "1\n";
   for (std::size_t e = 0; e < lines; ++e) out << "3\n";
-  out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  out << "</DataArray>\n</Cells>\n";
+  end_unstructured_grid(out);
 }
 
 }  // namespace cdf

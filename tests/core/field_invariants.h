@@ -86,4 +86,17 @@ void expect_field_invariants(const Field<D>& field, std::size_t max_checked, uns
   }
 }
 
+/// The same field on the same tree, bit for bit: every node's bounds and candidates.
+template <int D>
+void expect_same_field(const Field<D>& a, const Field<D>& b) {
+  ASSERT_EQ(a.tree().size(), b.tree().size());
+  for (std::size_t k = 0; k < a.tree().size(); ++k) {
+    const NodeId n = NodeId(k);
+    ASSERT_EQ(a.dmin2(n), b.dmin2(n));
+    ASSERT_EQ(a.dmax2(n), b.dmax2(n));
+    const auto ca = a.candidates(n), cb = b.candidates(n);
+    ASSERT_TRUE(std::equal(ca.begin(), ca.end(), cb.begin(), cb.end()));
+  }
+}
+
 }  // namespace cdf::test

@@ -96,15 +96,7 @@ TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       for (const Field<D>& down : {voronoi_field(pts, D == 2 ? 0.02 : 0.1, subsamples),
                                    level_field(pts, D == 2 ? 0.02 : 0.1, subsamples)}) {
-        const Field<D> out = compute_surface_out(pts, Tree<D>(down.tree()), subsamples);
-        ASSERT_EQ(out.tree().size(), down.tree().size());
-        for (std::size_t k = 0; k < down.tree().size(); ++k) {
-          const NodeId n = NodeId(k);
-          ASSERT_EQ(out.dmin2(n), down.dmin2(n));
-          ASSERT_EQ(out.dmax2(n), down.dmax2(n));
-          const auto a = out.candidates(n), b = down.candidates(n);
-          ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
-        }
+        expect_same_field(compute_surface_out(pts, Tree<D>(down.tree()), subsamples), down);
       }
     }
 }

@@ -58,14 +58,8 @@ TEST(Field3d, SurfaceOutEqualsRootDownOnSurfaces) {
   for (const Shape& s : shapes(2000)) {
     SCOPED_TRACE(s.name);
     const Field<3> down = level_field(s.points, 1.0 / 32);
-    const Field<3> out = compute_surface_out(s.points, Tree<3>(down.tree()), down.subsamples());
-    for (std::size_t k = 0; k < down.tree().size(); ++k) {
-      const NodeId n = NodeId(k);
-      ASSERT_EQ(out.dmin2(n), down.dmin2(n));
-      ASSERT_EQ(out.dmax2(n), down.dmax2(n));
-      const auto a = out.candidates(n), b = down.candidates(n);
-      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()));
-    }
+    test::expect_same_field(compute_surface_out(s.points, Tree<3>(down.tree()), down.subsamples()),
+                            down);
   }
 }
 
