@@ -42,11 +42,10 @@ SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job) {
   auto points = std::make_unique<PointSet<2>>(surface.points);
   const Cube<2> root = job.root ? *job.root : default_root(*points, levels.back());
   require_inside(*points, root);
-  RefineOptions options;
-  options.min_leaf = job.min_leaf;
-  options.subsamples = job.subsamples;
-  options.max_leaves = job.max_leaves;
-  options.progress = job.progress;
+  const RefineOptions options{.min_leaf = job.min_leaf,
+                              .max_leaves = job.max_leaves,
+                              .subsamples = job.subsamples,
+                              .progress = job.progress};
   const bool between = job.merge.between;
   PhaseSeconds seconds;
   // A bare point cloud has no objects until its surface contour is traced (thesis 3.4.2).

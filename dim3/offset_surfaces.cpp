@@ -21,11 +21,10 @@ OffsetSurfaces offset_surfaces(const PointSet<3>& input, const OffsetSurfaceJob&
   auto points = std::make_unique<PointSet<3>>(input);
   const Cube<3> root = job.root ? *job.root : default_root(*points, levels.back());
   require_inside(*points, root);
-  RefineOptions options;
-  options.min_leaf = job.min_leaf;
-  options.subsamples = job.subsamples;
-  options.max_leaves = job.max_leaves;
-  options.progress = job.progress;
+  const RefineOptions options{.min_leaf = job.min_leaf,
+                              .max_leaves = job.max_leaves,
+                              .subsamples = job.subsamples,
+                              .progress = job.progress};
   const CrossesLevel holds(levels);
   Field<3> field = refine_root_down(*points, root, options, holds);
   PhaseSeconds seconds{{"refine", clock.lap()}};
