@@ -4,6 +4,7 @@
 /// a (D-1)-dimensional piece of boundary, its corner neighbours the rest.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -54,12 +55,56 @@ void for_each_leaf_meeting(const Tree<D>& tree, const std::array<std::uint64_t, 
   }
 }
 
+/// Appends to `out` the leaves sharing a face with `leaf`: across each face, a descent to the
+/// cell of its size there, which is a leaf no smaller (the one neighbour) or holds the smaller
+/// leaves along that face. Some depth's steps per face, not a walk over the whole closed box.
+template <int D>
+void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out) {
+  const Node<D>& nd = tree.node(leaf);
+  const std::uint64_t side = Tree<D>::cells(nd.level), full = Tree<D>::cells(0);
+  NodeId stack[Tree<D>::max_depth * Dim<D>::children + 1];
+  for (int axis = 0; axis < D; ++axis) {
+    for (const bool upper : {false, true}) {
+      if (upper ? nd.anchor[axis] + side == full : nd.anchor[axis] == 0) continue;
+      std::array<std::uint64_t, D> target;
+      for (int i = 0; i < D; ++i) target[i] = nd.anchor[i];
+      target[axis] = upper ? target[axis] + side : target[axis] - side;
+      NodeId n = Tree<D>::root();
+      while (!tree.is_leaf(n) && tree.node(n).level < nd.level) {
+        const Node<D>& at = tree.node(n);
+        const std::uint64_t half = Tree<D>::cells(at.level + 1);
+        int k = 0;
+        for (int i = 0; i < D; ++i)
+          if (target[i] >= at.anchor[i] + half) k |= 1 << i;
+        n = tree.child(n, k);
+      }
+      // Below the cell across the face, the children on the face's side: bit `axis` clear when
+      // the face is the leaf's upper one.
+      int top = 0;
+      stack[top++] = n;
+      while (top > 0) {
+        const NodeId m = stack[--top];
+        if (tree.is_leaf(m)) {
+          out.push_back(m);
+          continue;
+        }
+        for (int k = Dim<D>::children - 1; k >= 0; --k)
+          if (((k >> axis) & 1) == (upper ? 0 : 1)) stack[top++] = tree.child(m, k);
+      }
+    }
+  }
+}
+
 /// Appends to `out` the leaves meeting `leaf` of the wanted kind: all (face or corner), face only,
 /// or corner only. The leaf itself is never included.
 enum class Neighbourhood { all, face, corner };
 
 template <int D>
 void neighbours(const Tree<D>& tree, NodeId leaf, Neighbourhood kind, std::vector<NodeId>& out) {
+  if (kind == Neighbourhood::face) {
+    face_neighbours(tree, leaf, out);
+    return;
+  }
   const Node<D>& nd = tree.node(leaf);
   std::array<std::uint64_t, D> lo, hi;
   for (int i = 0; i < D; ++i) {
