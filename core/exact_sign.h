@@ -91,6 +91,7 @@ int exact_sign(const std::array<double, N>& x, Expression expression) {
     low = std::min(low, e - 53);
     high = std::max(high, e);
   }
+  if (low == std::numeric_limits<int>::max()) return 0;  // all zero: the polynomial vanishes
   // Inputs within a factor 2^11 of each other scale to integers of at most 64 bits, and every
   // expression here has degree 7 or less: 512 bits on the stack hold it (checked, so an
   // overflow would throw rather than mislead). Wider spreads take heap integers.
