@@ -3,6 +3,7 @@
 #include "algorithms/field_job.h"
 #include "apps/command_line.h"
 #include "apps/commands.h"
+#include "apps/spatial_input.h"
 #include "apps/write_field.h"
 #include "core/errors.h"
 #include "core/levels.h"
@@ -14,6 +15,7 @@ namespace {
 
 constexpr const char* usage =
     "usage: cdfmesh field --points FILE [--dim 2|3] [--root X0,Y0[,Z0],SIDE] --min-leaf H\n"
+    "       (3D: --points FILE | --mesh FILE.stl|FILE.obj [--spacing S])\n"
     "                     [--refine levels|voronoi|objects|short] [--levels SPEC]\n"
     "                     [--subsamples N] [--method root-down|surface-out]\n"
     "                     --out-leaves FILE [--out-vtu FILE] [--out-svg FILE]\n"
@@ -22,9 +24,21 @@ constexpr const char* usage =
     "Builds the correspondence distance field of the points and writes its leaves.";
 
 template <int D>
+PointSet<D> read_input(const po::variables_map& vm) {
+  if constexpr (D == 3) {
+    return read_spatial_points(vm, get_real(vm, "min-leaf", 0));
+  } else {
+    for (const char* spatial : {"mesh", "spacing"})
+      if (vm.count(spatial)) throw InputError(std::string("--") + spatial + ": only with --dim 3");
+    if (!vm.count("points")) throw InputError("the option '--points' is required but missing");
+    return read_points_file<2>(get(vm, "points"));
+  }
+}
+
+template <int D>
 int field(const po::variables_map& vm) {
-  const std::string path = get(vm, "points");
-  const PointSet<D> points = read_points_file<D>(path);
+  const std::string path = vm.count("points") ? get(vm, "points") : get(vm, "mesh");
+  const PointSet<D> points = read_input<D>(vm);
   FieldJob<D> job;
   const std::string refine = get(vm, "refine", vm.count("levels") ? "levels" : "voronoi");
   if (refine == "levels") {
@@ -71,7 +85,9 @@ int field(const po::variables_map& vm) {
 
 int run_field(const std::vector<std::string>& args) {
   po::options_description o("field options");
-  o.add_options()("points", po::value<std::string>()->required(), "points file")(
+  o.add_options()("points", po::value<std::string>(), "points file")(
+      "mesh", po::value<std::string>(), "with --dim 3: STL or OBJ triangle mesh")(
+      "spacing", po::value<std::string>(), "with --mesh: sample spacing (default: --min-leaf)")(
       "dim", po::value<std::string>(), "2 (default) or 3")(
       "root", po::value<std::string>(),
       "root cube X0,Y0[,Z0],SIDE (default: the points' bounding cube grown by 10% and the "

@@ -3,6 +3,7 @@
 #include "algorithms/surface_mesh.h"
 #include "apps/command_line.h"
 #include "apps/commands.h"
+#include "apps/spatial_input.h"
 #include "apps/write_surface.h"
 #include "core/errors.h"
 #include "core/levels.h"
@@ -11,7 +12,6 @@
 #include "dim2/image_surface.h"
 #include "dim2/poly_io.h"
 #include "dim3/offset_surfaces.h"
-#include "dim3/triangle_mesh.h"
 
 namespace cdf::app {
 namespace {
@@ -69,19 +69,13 @@ int run_surface_3d(const po::variables_map& vm) {
        {"poly", "per-segment", "image", "threshold", "thick", "merge", "collapse", "window"})
     if (vm.count(planar))
       throw InputError(std::string("--") + planar + ": not available with --dim 3");
-  if (vm.count("points") + vm.count("mesh") != 1)
-    throw InputError("--dim 3: give exactly one of --points and --mesh");
   OffsetSurfaceJob job;
   job.levels = parse_levels(get(vm, "levels"));
   job.min_leaf = get_real(vm, "min-leaf", 0);
   job.subsamples = int(get_whole(vm, "subsamples", 5, 1, 64));
   if (vm.count("root")) job.root = parse_root<3>(get(vm, "root"));
   job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
-  if (vm.count("spacing") && !vm.count("mesh")) throw InputError("--spacing: only with --mesh");
-  const PointSet<3> points = vm.count("points")
-                                 ? read_points_file<3>(get(vm, "points"))
-                                 : sample_surface(read_triangle_mesh_file(get(vm, "mesh")),
-                                                  get_real(vm, "spacing", job.min_leaf));
+  const PointSet<3> points = read_spatial_points(vm, job.min_leaf);
   Progress progress("offset surfaces");
   job.progress = [&](std::size_t n) { progress(n); };
   const OffsetSurfaces result = offset_surfaces(points, job);

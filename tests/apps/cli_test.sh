@@ -253,6 +253,9 @@ if "$cdfmesh" surface --dim 3 --mesh "$work/tri.stl" --spacing 0.1 --levels 0.1 
 else
   fail "3D surface run"
 fi
+"$cdfmesh" field --dim 3 --mesh "$work/tri.obj" --spacing 0.25 --min-leaf 0.25 --out-leaves "$work/fm.csv" &&
+  head -1 "$work/fm.csv" | grep -qx 'level,x0,y0,z0,side,dmin2,dmax2,ncand,candidates' && pass || fail "3D field from a mesh"
+bad "2D field mesh" "--mesh: only with --dim 3" $(field --mesh "$work/tri.obj" --min-leaf 0.1)
 "$cdfmesh" surface --dim 3 --points "$work/p3.txt" --levels 0.2 --min-leaf 0.2 --subsamples 2 --out "$work/s3p" > /dev/null &&
   [ -s "$work/s3p/surface.vtu" ] && pass || fail "3D surface from points"
 bad "3D surface truncated STL" "cut.stl:6: the file ends inside a facet" $(surface --dim 3 --mesh "$work/cut.stl" --levels 0.1 --min-leaf 0.1)
