@@ -1,7 +1,7 @@
 // 3D point generation (thesis 6.1), single thread: the field refined about one offset level at
 // four finest leaves from the surface, and the offset surfaces' nodes, for 10k to 1M points on
 // a sphere and a torus of diameter 1 at finest leaf D/256 and D/512 (subsamples 2). One
-// iteration each: the largest take a minute. Counters: leaves, nodes, the seconds of the
+// iteration each: the largest take minutes. Counters: leaves, nodes, the seconds of the
 // refinement and of everything after it (neighbours, nodes, joins, wall distances), ns per leaf
 // of the refinement, and the field's bytes per leaf (nodes and candidate lists).
 #include <benchmark/benchmark.h>
@@ -49,7 +49,7 @@ void BM_OffsetSurfaces(benchmark::State& state, bool torus) {
 
 void sizes(benchmark::internal::Benchmark* b) {
   b->Args({10000, 256})->Args({100000, 256})->Args({1000000, 256});
-  b->Args({10000, 512})->Args({100000, 512});
+  b->Args({10000, 512})->Args({100000, 512})->Args({1000000, 512});
   b->Iterations(1)->Unit(benchmark::kSecond);
 }
 
