@@ -98,6 +98,47 @@ TEST(Tetrahedralization, CoSphericalAndCoplanarNeighbours) {
   }
 }
 
+/// The volume of the convex hull of a point set whose hull is the box [lo, hi].
+double box_volume(std::span<const Vec<3>> sites) {
+  Vec<3> lo = sites[0], hi = sites[0];
+  for (const Vec<3>& x : sites) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  return (hi - lo).prod();
+}
+
+TEST(Tetrahedralization, NearlyDegenerateInputsGetAValidOne) {
+  std::mt19937_64 rng(9);
+  // A lattice with some points one ulp off (nearly co-spherical and co-planar everywhere),
+  // sites on three planes through the cube (co-planar subsets) and its corners, and a lattice
+  // far from the origin.
+  std::vector<Vec<3>> jittered, planes, far;
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 5; ++z) {
+        Vec<3> p(x, y, z);
+        if (rng() % 3 == 0) {
+          const int axis = int(rng() % 3);
+          p[axis] = std::nextafter(p[axis], rng() % 2 ? 10.0 : -10.0);
+        }
+        jittered.push_back(p);
+        // Steps of 2^-10 at 1e9 are exact: an exactly co-spherical lattice at a large offset.
+        far.push_back(Vec<3>(1e9, -1e9, 3e9) + Vec<3>(x, y, z) / 1024);
+      }
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 600; ++k) {
+    const double a = u(rng), b = u(rng);
+    planes.push_back(k % 3 == 0 ? Vec<3>(0.5, a, b)
+                                : (k % 3 == 1 ? Vec<3>(a, 0.5, b) : Vec<3>(a, b, 0.5)));
+  }
+  for (int k = 0; k < 8; ++k) planes.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  for (const auto* sites : {&jittered, &planes, &far}) {
+    std::vector<std::uint32_t> order = identity(sites->size());
+    std::shuffle(order.begin(), order.end(), rng);
+    const Tetrahedralization t = delaunay_tetrahedralization(*sites, order);
+    // The jittered lattice's hull is within ulps of the 4-cube: the volume check is loose there.
+    expect_delaunay(*sites, t, box_volume(*sites));
+  }
+}
+
 TEST(Tetrahedralization, CoplanarSitesHaveNoSpanningFour) {
   std::vector<Vec<3>> sites;
   for (int k = 0; k < 20; ++k) sites.emplace_back(k % 5, k / 5, 0.25 * (k % 5) + 0.5 * (k / 5));
