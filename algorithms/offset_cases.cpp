@@ -8,7 +8,7 @@ namespace {
 /// Three offsets from `first`, each 2.5 times the one before.
 OffsetSurfaceJob job(double first, double min_leaf) {
   OffsetSurfaceJob j;
-  for (double d = first, k = 0; k < 3; ++k, d *= 2.5) j.levels.push_back(d);
+  j.levels = {first, first * 2.5, first * 2.5 * 2.5};
   j.min_leaf = min_leaf;
   j.subsamples = 3;
   return j;

@@ -31,11 +31,9 @@ class LeafAdjacency {
     std::vector<NodeId> found;
     for (const NodeId leaf : leaves_) {
       found.clear();
-      if constexpr (std::is_null_pointer_v<Wanted>) {
-        neighbours(tree, leaf, kind, found);
-      } else if (wanted(leaf)) {
-        neighbours(tree, leaf, kind, found);
-      }
+      bool want = true;
+      if constexpr (!std::is_null_pointer_v<Wanted>) want = wanted(leaf);
+      if (want) neighbours(tree, leaf, kind, found);
       for (const NodeId m : found) list_.push_back({dense_[index(m)], contact(tree, leaf, m)});
       begin_.push_back(static_cast<std::uint32_t>(list_.size()));
     }
