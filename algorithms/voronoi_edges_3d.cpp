@@ -25,10 +25,11 @@ VoronoiEdges3d voronoi_edges_3d(std::span<const Vec<3>> sites, const std::option
     throw InputError("needs at least 4 distinct sites, got " + std::to_string(out.site_count));
   std::vector<std::uint32_t> order(out.site_count);
   std::iota(order.begin(), order.end(), 0u);
-  if (first_spanning_sites(distinct.coords, order).empty())
-    throw InputError("the sites all lie on one plane: use --dim 2 for planar sites");
   out.seconds.emplace_back("sites", clock.lap());
-  const Tetrahedralization t = delaunay_tetrahedralization(distinct.coords, order);
+  const std::optional<Tetrahedralization> spanning =
+      delaunay_tetrahedralization(distinct.coords, order);
+  if (!spanning) throw InputError("the sites all lie on one plane: use --dim 2 for planar sites");
+  const Tetrahedralization& t = *spanning;
   out.seconds.emplace_back("tetrahedralisation", clock.lap());
   const auto input = [&](std::uint32_t v) { return distinct.input_index[v]; };
   std::vector<std::uint64_t> keys;

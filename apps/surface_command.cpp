@@ -63,6 +63,16 @@ Surface read_surface(const po::variables_map& vm) {
   return image_surface(read_png(path), options, path);
 }
 
+/// The options the 2D mesher and the 3D point generation share.
+template <int D, class Job>
+void read_level_options(const po::variables_map& vm, Job& job) {
+  job.levels = parse_levels(get(vm, "levels"));
+  job.min_leaf = get_real(vm, "min-leaf", 0);
+  job.subsamples = int(get_whole(vm, "subsamples", 5, 1, 64));
+  if (vm.count("root")) job.root = parse_root<D>(get(vm, "root"));
+  job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+}
+
 /// 3D point generation (thesis 6.1): the offset surfaces of points or a sampled triangle mesh.
 int run_surface_3d(const po::variables_map& vm) {
   for (const char* planar :
@@ -70,11 +80,7 @@ int run_surface_3d(const po::variables_map& vm) {
     if (vm.count(planar))
       throw InputError(std::string("--") + planar + ": not available with --dim 3");
   OffsetSurfaceJob job;
-  job.levels = parse_levels(get(vm, "levels"));
-  job.min_leaf = get_real(vm, "min-leaf", 0);
-  job.subsamples = int(get_whole(vm, "subsamples", 5, 1, 64));
-  if (vm.count("root")) job.root = parse_root<3>(get(vm, "root"));
-  job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
+  read_level_options<3>(vm, job);
   const PointSet<3> points = read_spatial_points(vm, job.min_leaf);
   Progress progress("offset surfaces");
   job.progress = [&](std::size_t n) { progress(n); };
@@ -105,7 +111,7 @@ int run_surface(const std::vector<std::string>& args) {
       "subsamples", po::value<std::string>(), "sub-boxes per axis for node coordinates (5)")(
       "merge", po::value<std::string>(), "merged regions: interior, between or interior,between")(
       "collapse", po::value<std::string>(), "collapse edges shorter than TOL (0: none)")(
-      "root", po::value<std::string>(), "root square X0,Y0,SIDE (default: around the surface)")(
+      "root", po::value<std::string>(), "root X0,Y0[,Z0],SIDE (default: around the surface)")(
       "window", po::value<std::string>(), "figure.svg shows only X0,Y0,X1,Y1")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "out", po::value<std::string>()->required(), "output directory (created if missing)");
@@ -115,14 +121,10 @@ int run_surface(const std::vector<std::string>& args) {
   for (const char* spatial : {"mesh", "spacing"})
     if (vm.count(spatial)) throw InputError(std::string("--") + spatial + ": only with --dim 3");
   SurfaceJob job;
-  job.levels = parse_levels(get(vm, "levels"));
-  job.min_leaf = get_real(vm, "min-leaf", 0);
-  job.subsamples = int(get_whole(vm, "subsamples", 5, 1, 64));
+  read_level_options<2>(vm, job);
   if (vm.count("merge")) job.merge = parse_merge(get(vm, "merge"));
   job.collapse = get_real(vm, "collapse", 0);
   if (job.collapse < 0) throw InputError("--collapse: must not be negative");
-  if (vm.count("root")) job.root = parse_root<2>(get(vm, "root"));
-  job.max_leaves = std::size_t(get_whole(vm, "max-leaves", 1L << 26, 1, 1L << 31));
   std::optional<Box<2>> window;
   if (vm.count("window")) window = parse_window(get(vm, "window"));
   const Surface surface = read_surface(vm);

@@ -65,10 +65,13 @@ void write_surface(const SurfaceMesh& result, const std::string& dir,
 void write_surface(const OffsetSurfaces& result, const std::string& dir) {
   const std::filesystem::path d = output_directory(dir);
   StagedOutput staged;
-  write_offset_nodes_csv(result, staged.open((d / "nodes.csv").string()));
-  write_edges_csv(result.edges, staged.open((d / "edges.csv").string()));
-  write_offset_surfaces_vtu(result, staged.open((d / "surface.vtu").string()));
-  write_offset_stats(result, staged.open((d / "stats.json").string()));
+  const auto at = [&](const char* name) -> std::ostream& {
+    return staged.open((d / name).string());
+  };
+  write_offset_nodes_csv(result, at("nodes.csv"));
+  write_edges_csv(result.edges, at("edges.csv"));
+  write_offset_surfaces_vtu(result, at("surface.vtu"));
+  write_offset_stats(result, at("stats.json"));
   staged.commit();
 }
 

@@ -67,6 +67,29 @@ bool touching(const Node<D>& a, const Node<D>& b, int axis, const std::uint8_t* 
 }  // namespace
 
 template <int D>
+SurfaceNodes<D> surface_nodes(const Field<D>& field, const LeafAdjacency<D>& adjacency,
+                              std::span<const char> counted) {
+  const PointSet<D>& points = field.points();
+  SurfaceNodes<D> out;
+  out.leaf_of_point.resize(points.size());
+  std::vector<Vec<D>> sum(adjacency.size(), Vec<D>::Zero());
+  std::vector<std::uint32_t> count(adjacency.size(), 0);
+  for (std::uint32_t p = 0; p < points.size(); ++p) {
+    const std::uint32_t leaf = adjacency.dense(field.tree().locate(points[PointId{p}]));
+    out.leaf_of_point[p] = leaf;
+    if (!counted.empty() && !counted[p]) continue;
+    sum[leaf] += points[PointId{p}];
+    ++count[leaf];
+  }
+  for (std::uint32_t leaf = 0; leaf < adjacency.size(); ++leaf) {
+    if (count[leaf] == 0) continue;
+    out.position.push_back(sum[leaf] / count[leaf]);
+    out.leaf.push_back(leaf);
+  }
+  return out;
+}
+
+template <int D>
 OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjacency,
                             const NearestCandidates<D>& nearest, std::span<const double> levels,
                             int subsamples) {
@@ -132,6 +155,10 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
   return out;
 }
 
+template SurfaceNodes<2> surface_nodes(const Field<2>&, const LeafAdjacency<2>&,
+                                       std::span<const char>);
+template SurfaceNodes<3> surface_nodes(const Field<3>&, const LeafAdjacency<3>&,
+                                       std::span<const char>);
 template OffsetNodes<2> offset_nodes(const Field<2>&, const LeafAdjacency<2>&,
                                      const NearestCandidates<2>&, std::span<const double>, int);
 template OffsetNodes<3> offset_nodes(const Field<3>&, const LeafAdjacency<3>&,

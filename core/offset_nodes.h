@@ -26,6 +26,20 @@ struct OffsetNodes {
   std::size_t size() const { return position.size(); }
 };
 
+/// The surface's nodes, level 0: one per leaf holding counted surface points (each point in the
+/// leaf `locate` gives), at their mean.
+template <int D>
+struct SurfaceNodes {
+  std::vector<Vec<D>> position;
+  std::vector<std::uint32_t> leaf;           ///< dense leaf number, ascending
+  std::vector<std::uint32_t> leaf_of_point;  ///< every point's dense leaf, counted or not
+};
+
+/// @param counted per point, whether it counts towards a node (all of them when empty)
+template <int D>
+SurfaceNodes<D> surface_nodes(const Field<D>& field, const LeafAdjacency<D>& adjacency,
+                              std::span<const char> counted = {});
+
 /// The nodes of levels 1 and on, in leaf order and ascending level within a leaf; joins in
 /// order of their first node.
 /// @param levels distances, ascending, levels[0] = 0 the surface (which gets no node here)
@@ -35,6 +49,10 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
                             const NearestCandidates<D>& nearest, std::span<const double> levels,
                             int subsamples);
 
+extern template SurfaceNodes<2> surface_nodes(const Field<2>&, const LeafAdjacency<2>&,
+                                              std::span<const char>);
+extern template SurfaceNodes<3> surface_nodes(const Field<3>&, const LeafAdjacency<3>&,
+                                              std::span<const char>);
 extern template OffsetNodes<2> offset_nodes(const Field<2>&, const LeafAdjacency<2>&,
                                             const NearestCandidates<2>&, std::span<const double>,
                                             int);

@@ -17,29 +17,19 @@ bool face_contact(const LeafAdjacency<2>& adjacency, std::uint32_t a, std::uint3
 }  // namespace
 
 void contour_surface(const ContourSetting& s, const Surface& surface, MeshGraph& graph) {
-  const PointSet<2>& points = s.field.points();
-  std::vector<std::uint32_t> leaf_of_point(points.size());
-  std::vector<Vec<2>> sum(s.adjacency.size(), Vec<2>::Zero());
-  std::vector<std::uint32_t> count(s.adjacency.size(), 0);
   // With links, only linked points are on the surface curve; the rest thicken it.
-  std::vector<char> on_curve(points.size(), surface.links.empty());
+  std::vector<char> on_curve(s.field.points().size(), surface.links.empty());
   for (const Link& l : surface.links) on_curve[l[0]] = on_curve[l[1]] = 1;
-  for (std::uint32_t p = 0; p < points.size(); ++p) {
-    const std::uint32_t leaf = s.adjacency.dense(s.field.tree().locate(points[PointId{p}]));
-    leaf_of_point[p] = leaf;
-    if (!on_curve[p]) continue;
-    sum[leaf] += points[PointId{p}];
-    ++count[leaf];
-  }
-  for (std::uint32_t leaf = 0; leaf < s.adjacency.size(); ++leaf)
-    if (count[leaf] > 0) graph.add_node(sum[leaf] / count[leaf], 0, leaf);
+  const SurfaceNodes<2> nodes = surface_nodes(s.field, s.adjacency, on_curve);
+  for (std::size_t n = 0; n < nodes.position.size(); ++n)
+    graph.add_node(nodes.position[n], 0, nodes.leaf[n]);
   if (surface.links.empty()) {
     connect_eight(s.adjacency, 0, EdgeKind::surface, graph);
     return;
   }
   for (const Link& l : surface.links)
-    graph.add_edge(graph.node_at(leaf_of_point[l[0]], 0), graph.node_at(leaf_of_point[l[1]], 0),
-                   EdgeKind::surface);
+    graph.add_edge(graph.node_at(nodes.leaf_of_point[l[0]], 0),
+                   graph.node_at(nodes.leaf_of_point[l[1]], 0), EdgeKind::surface);
 }
 
 void connect_eight(const LeafAdjacency<2>& adjacency, int level, EdgeKind kind, MeshGraph& graph) {

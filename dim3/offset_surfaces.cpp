@@ -28,8 +28,8 @@ OffsetSurfaces offset_surfaces(const PointSet<3>& input, const OffsetSurfaceJob&
   const CrossesLevel holds(levels);
   Field<3> field = refine_root_down(*points, root, options, holds);
   PhaseSeconds seconds{{"refine", clock.lap()}};
-  // Nodes, and so joins and samples, are only in leaves holding a level (the surface's hold
-  // points).
+  // Nodes, and so joins and samples, are only in leaves holding a level (the surface's leaves
+  // hold points).
   const auto holding = [&](NodeId leaf) {
     const Node<3>& node = field.tree().node(leaf);
     return holds(CellView<3>{node, {field.dmin2(leaf), field.dmax2(leaf)}, {}, field.tree()});
@@ -40,22 +40,12 @@ OffsetSurfaces offset_surfaces(const PointSet<3>& input, const OffsetSurfaceJob&
 
   OffsetSurfaces out{std::move(points), std::move(levels), std::move(field), {}, {}, {}, {}, {}};
   const PointSet<3>& surface = *out.points;
-  std::vector<Vec<3>> sum(adjacency.size(), Vec<3>::Zero());
-  std::vector<std::uint32_t> count(adjacency.size(), 0);
-  for (std::uint32_t p = 0; p < surface.size(); ++p) {
-    const std::uint32_t leaf = adjacency.dense(out.field.tree().locate(surface[PointId{p}]));
-    sum[leaf] += surface[PointId{p}];
-    ++count[leaf];
-  }
+  const SurfaceNodes<3> level0 = surface_nodes(out.field, adjacency);
   std::vector<std::uint32_t> node_of_leaf(adjacency.size(), LeafAdjacency<3>::none);
-  std::vector<std::uint32_t> leaf_of_node;
-  for (std::uint32_t leaf = 0; leaf < adjacency.size(); ++leaf) {
-    if (count[leaf] == 0) continue;
-    node_of_leaf[leaf] = static_cast<std::uint32_t>(out.nodes.size());
-    out.nodes.push_back(sum[leaf] / count[leaf]);
-    out.level.push_back(0);
-    leaf_of_node.push_back(leaf);
-  }
+  for (std::uint32_t n = 0; n < level0.leaf.size(); ++n) node_of_leaf[level0.leaf[n]] = n;
+  out.nodes = level0.position;
+  out.level.assign(out.nodes.size(), 0);
+  std::vector<std::uint32_t> leaf_of_node = level0.leaf;
   for (std::uint32_t a = 0; a < adjacency.size(); ++a) {
     if (node_of_leaf[a] == LeafAdjacency<3>::none) continue;
     for (const auto& n : adjacency.neighbours_of(a))

@@ -47,6 +47,7 @@ class Builder {
       for (std::uint32_t b = 0; b < 5; ++b)
         if (a != b) link_if_sharing_face(a, b);
     mark_.assign(tets_.size(), 0);
+    dead_.assign(tets_.size(), 0);
     last_ = 0;
   }
 
@@ -243,17 +244,18 @@ class Builder {
 
   std::span<const Vec<3>> sites_;
   std::vector<Tet> tets_, made_;
-  std::vector<char> dead_ = std::vector<char>(5, 0);
+  std::vector<char> dead_;
   std::vector<std::uint32_t> free_, mark_, cavity_;
   std::vector<Boundary> boundary_;
   std::vector<OpenFace> open_;
   std::uint32_t stamp_ = 0, last_ = 0;
 };
 
-}  // namespace
-
+/// Positions in `order` of four sites spanning space, the first three not on one line; none
+/// (an empty result) when every site lies on one plane.
 std::vector<std::size_t> first_spanning_sites(std::span<const Vec<3>> sites,
                                               std::span<const std::uint32_t> order) {
+  if (order.size() < 4) return {};
   std::size_t c = 2;
   while (c < order.size() && collinear(sites[order[0]], sites[order[1]], sites[order[c]])) ++c;
   if (c >= order.size()) return {};
@@ -265,10 +267,12 @@ std::vector<std::size_t> first_spanning_sites(std::span<const Vec<3>> sites,
   return {0, 1, c, d};
 }
 
-Tetrahedralization delaunay_tetrahedralization(std::span<const Vec<3>> sites,
-                                               std::span<const std::uint32_t> order) {
+}  // namespace
+
+std::optional<Tetrahedralization> delaunay_tetrahedralization(
+    std::span<const Vec<3>> sites, std::span<const std::uint32_t> order) {
   const std::vector<std::size_t> first = first_spanning_sites(sites, order);
-  assert(first.size() == 4);
+  if (first.empty()) return std::nullopt;
   Builder builder(sites);
   builder.start({order[first[0]], order[first[1]], order[first[2]], order[first[3]]});
   for (std::size_t k = 0; k < order.size(); ++k)

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,16 +22,12 @@ struct Tetrahedralization {
   std::vector<std::array<std::uint32_t, 2>> edges;
 };
 
-/// Sites inserted in the order given (a spatial order keeps the walks short). Co-spherical
-/// sites get one valid Delaunay tetrahedralisation: a site on a circumsphere does not conflict
-/// with it.
-/// @pre the sites are distinct and not all on one plane (see first_spanning_sites)
-Tetrahedralization delaunay_tetrahedralization(std::span<const Vec<3>> sites,
-                                               std::span<const std::uint32_t> order);
-
-/// Positions in `order` of four sites spanning space, the first three not on one line; none
-/// (an empty result) when every site lies on one plane.
-std::vector<std::size_t> first_spanning_sites(std::span<const Vec<3>> sites,
-                                              std::span<const std::uint32_t> order);
+/// Sites inserted in the order given (a spatial order keeps the walks short), starting from the
+/// first four that span space. Co-spherical sites get one valid Delaunay tetrahedralisation: a
+/// site on a circumsphere does not conflict with it.
+/// @return nothing when every site lies on one plane (or there are fewer than four)
+/// @pre the sites are distinct
+std::optional<Tetrahedralization> delaunay_tetrahedralization(std::span<const Vec<3>> sites,
+                                                              std::span<const std::uint32_t> order);
 
 }  // namespace cdf

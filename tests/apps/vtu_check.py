@@ -11,15 +11,20 @@ from pathlib import Path
 import vtk
 
 
+def read_vtu(path):
+    """The grid VTK's own XML reader (what ParaView uses) makes of a file."""
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput()
+
+
 def check(cdfmesh, work, dim, points, extra):
     leaves, vtu = work / f"leaves{dim}.csv", work / f"field{dim}.vtu"
     subprocess.run([cdfmesh, "field", "--dim", str(dim), "--points", str(points), *extra,
                     "--out-leaves", str(leaves), "--out-vtu", str(vtu)], check=True)
     rows = list(csv.DictReader(leaves.open()))
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(str(vtu))
-    reader.Update()
-    grid = reader.GetOutput()
+    grid = read_vtu(vtu)
     assert grid.GetNumberOfCells() == len(rows), (grid.GetNumberOfCells(), len(rows))
     want_type = vtk.VTK_PIXEL if dim == 2 else vtk.VTK_VOXEL
     data = grid.GetCellData()
@@ -39,10 +44,7 @@ def check_mesh(cdfmesh, work):
                    stdout=subprocess.DEVNULL)
     nodes = list(csv.DictReader((out / "nodes.csv").open()))
     polygons = list(csv.DictReader((out / "polygons.csv").open()))
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(str(out / "mesh.vtu"))
-    reader.Update()
-    grid = reader.GetOutput()
+    grid = read_vtu(out / "mesh.vtu")
     assert grid.GetNumberOfPoints() == len(nodes), (grid.GetNumberOfPoints(), len(nodes))
     assert grid.GetNumberOfCells() == len(polygons), (grid.GetNumberOfCells(), len(polygons))
     level, wall = grid.GetPointData().GetArray("level"), grid.GetPointData().GetArray("wall_distance")
@@ -67,10 +69,7 @@ def check_offsets(cdfmesh, work):
                     "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
     nodes = list(csv.DictReader((out / "nodes.csv").open()))
     edges = list(csv.DictReader((out / "edges.csv").open()))
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(str(out / "surface.vtu"))
-    reader.Update()
-    grid = reader.GetOutput()
+    grid = read_vtu(out / "surface.vtu")
     assert grid.GetNumberOfPoints() == len(nodes), (grid.GetNumberOfPoints(), len(nodes))
     assert grid.GetNumberOfCells() == len(nodes) + len(edges)
     level, wall = grid.GetPointData().GetArray("level"), grid.GetPointData().GetArray("wall_distance")
@@ -92,10 +91,7 @@ def check_tetrahedra(cdfmesh, work, p3):
     subprocess.run([cdfmesh, "voronoi", "--dim", "3", "--points", str(p3), "--out-edges",
                     str(work / "tets.csv"), "--out-vtu", str(vtu), "--out-stats", str(stats)],
                    check=True, stdout=subprocess.DEVNULL)
-    reader = vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(str(vtu))
-    reader.Update()
-    grid = reader.GetOutput()
+    grid = read_vtu(vtu)
     tetrahedra = json.loads(stats.read_text())["tetrahedra"]
     assert grid.GetNumberOfCells() == tetrahedra > 0, (grid.GetNumberOfCells(), tetrahedra)
     assert grid.GetNumberOfPoints() == len(p3.read_text().splitlines())

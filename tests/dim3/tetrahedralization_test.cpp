@@ -54,7 +54,9 @@ TEST(Tetrahedralization, SameEdgesAsCgalInGeneralPosition) {
     const std::vector<Vec<3>> sites = coords(points);
     std::vector<std::uint32_t> order = identity(sites.size());
     std::shuffle(order.begin(), order.end(), std::mt19937(7));
-    EXPECT_EQ(delaunay_tetrahedralization(sites, order).edges, test::cgal_delaunay_edges(sites));
+    const auto t = delaunay_tetrahedralization(sites, order);
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->edges, test::cgal_delaunay_edges(sites));
   }
 }
 
@@ -67,11 +69,12 @@ TEST(Tetrahedralization, CoSphericalLatticesGetAValidOne) {
     for (const bool shuffled : {false, true}) {
       std::vector<std::uint32_t> order = identity(sites.size());
       if (shuffled) std::shuffle(order.begin(), order.end(), std::mt19937(n));
-      const Tetrahedralization t = delaunay_tetrahedralization(sites, order);
-      expect_delaunay(sites, t, std::pow(n - 1, 3));
+      const auto t = delaunay_tetrahedralization(sites, order);
+      ASSERT_TRUE(t);
+      expect_delaunay(sites, *t, std::pow(n - 1, 3));
       // Every lattice edge of unit length is a Delaunay edge of any valid tetrahedralisation.
       std::size_t unit = 0;
-      for (const auto& [a, b] : t.edges) unit += (sites[a] - sites[b]).squaredNorm() == 1;
+      for (const auto& [a, b] : t->edges) unit += (sites[a] - sites[b]).squaredNorm() == 1;
       EXPECT_EQ(unit, std::size_t(3 * n * n * (n - 1)));
     }
   }
@@ -91,10 +94,10 @@ TEST(Tetrahedralization, CoSphericalAndCoplanarNeighbours) {
   for (unsigned seed = 0; seed < 20; ++seed) {
     std::vector<std::uint32_t> order = identity(sites.size());
     std::shuffle(order.begin(), order.end(), std::mt19937(seed));
-    if (first_spanning_sites(sites, order).empty()) continue;
-    const Tetrahedralization t = delaunay_tetrahedralization(sites, order);
+    const auto t = delaunay_tetrahedralization(sites, order);
+    ASSERT_TRUE(t);
     // The hull: the unit cube and a pyramid of volume 1/3 over each face the outer two see.
-    expect_delaunay(sites, t, 1 + 2.0 / 3);
+    expect_delaunay(sites, *t, 1 + 2.0 / 3);
   }
 }
 
@@ -133,19 +136,20 @@ TEST(Tetrahedralization, NearlyDegenerateInputsGetAValidOne) {
   for (const auto* sites : {&jittered, &planes, &far}) {
     std::vector<std::uint32_t> order = identity(sites->size());
     std::shuffle(order.begin(), order.end(), rng);
-    const Tetrahedralization t = delaunay_tetrahedralization(*sites, order);
+    const auto t = delaunay_tetrahedralization(*sites, order);
+    ASSERT_TRUE(t);
     // The jittered lattice's hull is within ulps of the 4-cube: the volume check is loose there.
-    expect_delaunay(*sites, t, box_volume(*sites));
+    expect_delaunay(*sites, *t, box_volume(*sites));
   }
 }
 
-TEST(Tetrahedralization, CoplanarSitesHaveNoSpanningFour) {
+TEST(Tetrahedralization, CoplanarSitesHaveNone) {
   std::vector<Vec<3>> sites;
   for (int k = 0; k < 20; ++k) sites.emplace_back(k % 5, k / 5, 0.25 * (k % 5) + 0.5 * (k / 5));
-  EXPECT_TRUE(first_spanning_sites(sites, identity(sites.size())).empty());
+  EXPECT_FALSE(delaunay_tetrahedralization(sites, identity(sites.size())));
   const std::vector<Vec<3>> line = {Vec<3>(0, 0, 0), Vec<3>(1, 1, 1), Vec<3>(2, 2, 2),
                                     Vec<3>(0, 0, 1)};
-  EXPECT_TRUE(first_spanning_sites(line, identity(4)).empty());
+  EXPECT_FALSE(delaunay_tetrahedralization(line, identity(4)));
 }
 
 }  // namespace
