@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "core/robust_predicates.h"
+#include "dim3/perturbed_in_sphere.h"
 
 namespace cdf {
 namespace {
@@ -55,7 +56,7 @@ class Builder {
     const Vec<3>& p = sites_[site];
     stamp_ += 2;
     const std::uint32_t first = locate(p);
-    // The cavity: the tetrahedra whose circumsphere holds p strictly, connected to the first.
+    // The cavity: the tetrahedra whose perturbed sphere holds p, connected to the first.
     cavity_.assign(1, first);
     mark_[first] = stamp_;
     boundary_.clear();
@@ -123,7 +124,8 @@ class Builder {
     const Tet& tet = tets_[t];
     const int k = infinite_index(tet);
     if (k < 0) {
-      return lifted(sites_[tet.v[0]], sites_[tet.v[1]], sites_[tet.v[2]], sites_[tet.v[3]], p) > 0;
+      return perturbed_in_sphere(sites_[tet.v[0]], sites_[tet.v[1]], sites_[tet.v[2]],
+                                 sites_[tet.v[3]], p) > 0;
     }
     // Beyond the hull face; on its plane, inside its circumcircle, which is where the finite
     // tetrahedron behind the face has p inside its sphere.

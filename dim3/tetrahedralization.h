@@ -23,8 +23,8 @@ struct Tetrahedralization {
 };
 
 /// Sites inserted in the order given (a spatial order keeps the walks short), starting from the
-/// first four that span space. Co-spherical sites get one valid Delaunay tetrahedralisation: a
-/// site on a circumsphere does not conflict with it.
+/// first four that span space. Co-spherical sites get the one tetrahedralisation that the
+/// perturbed in-sphere test defines (dim3/perturbed_in_sphere.h), whatever the order: CGAL's.
 /// @return nothing when every site lies on one plane (or there are fewer than four)
 /// @pre the sites are distinct
 std::optional<Tetrahedralization> delaunay_tetrahedralization(std::span<const Vec<3>> sites,

@@ -1,6 +1,7 @@
-// The exact 3D Delaunay tetrahedralisation against CGAL's on inputs in general position (the
-// same edges), and on co-spherical lattices by the properties any valid one has: positive
-// tetrahedra filling the hull, and empty circumspheres.
+// The exact 3D Delaunay tetrahedralisation against CGAL's: the same edges in general position
+// and, both perturbing the in-sphere test alike, on co-spherical lattices and nearly degenerate
+// inputs too, whatever the insertion order; there also by the properties any valid one has:
+// positive tetrahedra filling the hull, and empty circumspheres.
 #include "dim3/tetrahedralization.h"
 
 #include <gtest/gtest.h>
@@ -60,17 +61,29 @@ TEST(Tetrahedralization, SameEdgesAsCgalInGeneralPosition) {
   }
 }
 
-TEST(Tetrahedralization, CoSphericalLatticesGetAValidOne) {
+/// The tetrahedra, each as a sorted quadruple, sorted: equal for equal tetrahedralisations.
+std::vector<std::array<std::uint32_t, 4>> canonical(const Tetrahedralization& t) {
+  std::vector<std::array<std::uint32_t, 4>> out = t.tetrahedra;
+  for (auto& v : out) std::sort(v.begin(), v.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Tetrahedralization, CoSphericalLatticesGetCgalsWhateverTheOrder) {
   for (const int n : {2, 3, 6}) {
     std::vector<Vec<3>> sites;
     for (int x = 0; x < n; ++x)
       for (int y = 0; y < n; ++y)
         for (int z = 0; z < n; ++z) sites.emplace_back(x, y, z);
-    for (const bool shuffled : {false, true}) {
+    const auto first = delaunay_tetrahedralization(sites, identity(sites.size()));
+    ASSERT_TRUE(first);
+    EXPECT_EQ(first->edges, test::cgal_delaunay_edges(sites));
+    for (const unsigned seed : {1u, 2u, 3u}) {
       std::vector<std::uint32_t> order = identity(sites.size());
-      if (shuffled) std::shuffle(order.begin(), order.end(), std::mt19937(n));
+      std::shuffle(order.begin(), order.end(), std::mt19937(seed));
       const auto t = delaunay_tetrahedralization(sites, order);
       ASSERT_TRUE(t);
+      EXPECT_EQ(canonical(*t), canonical(*first));
       expect_delaunay(sites, *t, std::pow(n - 1, 3));
       // Every lattice edge of unit length is a Delaunay edge of any valid tetrahedralisation.
       std::size_t unit = 0;
@@ -91,11 +104,13 @@ TEST(Tetrahedralization, CoSphericalAndCoplanarNeighbours) {
   sites.emplace_back(1, 0.25, 0.75);
   sites.emplace_back(2, 0, 0);  // on the line of a hull edge, outside it
   sites.emplace_back(0, 2, 0);
+  const auto edges = test::cgal_delaunay_edges(sites);
   for (unsigned seed = 0; seed < 20; ++seed) {
     std::vector<std::uint32_t> order = identity(sites.size());
     std::shuffle(order.begin(), order.end(), std::mt19937(seed));
     const auto t = delaunay_tetrahedralization(sites, order);
     ASSERT_TRUE(t);
+    EXPECT_EQ(t->edges, edges);
     // The hull: the unit cube and a pyramid of volume 1/3 over each face the outer two see.
     expect_delaunay(sites, *t, 1 + 2.0 / 3);
   }
@@ -138,6 +153,7 @@ TEST(Tetrahedralization, NearlyDegenerateInputsGetAValidOne) {
     std::shuffle(order.begin(), order.end(), rng);
     const auto t = delaunay_tetrahedralization(*sites, order);
     ASSERT_TRUE(t);
+    EXPECT_EQ(t->edges, test::cgal_delaunay_edges(*sites));
     // The jittered lattice's hull is within ulps of the 4-cube: the volume check is loose there.
     expect_delaunay(*sites, *t, box_volume(*sites));
   }
