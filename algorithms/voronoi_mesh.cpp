@@ -8,10 +8,9 @@
 #include <unordered_set>
 
 #include "core/distinct_sites.h"
-#include "core/dominance.h"
 #include "core/errors.h"
+#include "core/nearest_refinement.h"
 #include "core/predicates.h"
-#include "core/refine.h"
 #include "core/robust_predicates.h"
 #include "core/root.h"
 #include "dim2/delaunay.h"
@@ -95,30 +94,18 @@ class EdgeSearch {
         taken_(points.size(), false),
         found_(points.size()) {}
 
-  /// Decides the pairs of a leaf. `nearest` is its cut candidate list if already made.
-  void leaf(const Node<2>& node, const Box<2>& box, std::span<const PointId> candidates,
-            const std::vector<PointId>* nearest) {
-    if (!nearest) {
-      nearest_.clear();
-      cut_.cut(points_, box, candidates, nearest_);
-      nearest = &nearest_;
-    }
-    search(*nearest, box, Region::inside);
-    const std::uint64_t full = Tree<2>::cells(0), cells = Tree<2>::cells(node.level);
-    const bool on_root_side = node.anchor[0] == 0 || node.anchor[1] == 0 ||
-                              node.anchor[0] + cells == full || node.anchor[1] + cells == full;
-    if (!on_root_side) return;
+  /// Decides the pairs of a leaf from its cut candidate list.
+  void leaf(const Node<2>& node, const Box<2>& box, std::span<const PointId> nearest) {
+    search(nearest, box, Region::inside);
+    if (!on_root_boundary(node)) return;
     // A cell reaching outside the root crosses its boundary, inside some leaf along it.
-    for (const PointId p : *nearest) {
+    for (const PointId p : nearest) {
       if (!taken_[index(p)]) {
         taken_[index(p)] = true;
         outside_.push_back(p);
       }
     }
   }
-
-  /// Set when a split made leaves at the tree's deepest level.
-  bool deepest_leaves = false;
 
   /// Decides the pairs outside the root; the edges found, as sorted keys.
   std::vector<std::uint64_t> finish(const Box<2>& root) {
@@ -164,55 +151,6 @@ class EdgeSearch {
   std::vector<bool> taken_;
   std::vector<PointId> outside_;
   EdgeSet found_;
-  std::vector<PointId> nearest_;
-  Undominated<2> cut_;
-};
-
-/// Splits a cell while more than `limit` of its candidates may be nearest somewhere in it and
-/// it is not yet much smaller than their spacing or its distance to them (thesis 4.2, step 6a):
-/// below that, splitting no longer separates them (co-circular sites stay together at any
-/// depth), and the leaf's exact test takes over. A cell left unsplit is searched at once, with
-/// the list its decision cut (thesis: refinement "terminating whenever an edge is known").
-class SearchAsRefined {
- public:
-  SearchAsRefined(const PointSet<2>& points, std::size_t limit, EdgeSearch& search)
-      : points_(points), limit_(limit), search_(search) {}
-  bool operator()(const CellView<2>& c) {
-    const bool split = decide(c);
-    // Children at the deepest level are never offered to the predicate: mesh_voronoi
-    // searches them after the refinement, if there are any.
-    if (split && c.node.level + 1 == Tree<2>::max_depth) search_.deepest_leaves = true;
-    return split;
-  }
-
- private:
-  bool decide(const CellView<2>& c) {
-    const Box<2> box = c.tree.box(c.node);
-    const double side = c.tree.side(c.node.level);
-    if (c.candidates.size() <= limit_ || side * side * (64.0 * 64.0) < c.bounds.dmin2)
-      return leaf(c, box, nullptr);
-    // Lists this long keep more than `limit` nearest anyway; the cut would cost their length.
-    if (c.candidates.size() > 8 * limit_) return true;
-    nearest_.clear();
-    cut_.cut(points_, box, c.candidates, nearest_, limit_ + 1);
-    if (nearest_.size() <= limit_) return leaf(c, box, &nearest_);
-    double spacing2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < nearest_.size(); ++i)
-      for (std::size_t j = i + 1; j < nearest_.size(); ++j)
-        spacing2 = std::min(spacing2, dist2<2>(points_[nearest_[i]], points_[nearest_[j]]));
-    return side * side * (64.0 * 64.0) > spacing2 || leaf(c, box, nullptr);
-  }
-
-  bool leaf(const CellView<2>& c, const Box<2>& box, const std::vector<PointId>* nearest) {
-    search_.leaf(c.node, box, c.candidates, nearest);
-    return false;
-  }
-
-  const PointSet<2>& points_;
-  std::size_t limit_;
-  EdgeSearch& search_;
-  std::vector<PointId> nearest_;
-  Undominated<2> cut_;
 };
 
 /// Marks the triangles inside holes: those on the right of a boundary segment, and every
@@ -337,20 +275,16 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   }
   seconds.emplace_back("sites", clock.lap());
 
-  RefineOptions options;
-  options.min_leaf = std::ldexp(root.side, -Tree<2>::max_depth);
-  options.max_leaves = job.max_leaves;
-  options.progress = job.progress;
   EdgeSearch search(*points, counts);
-  Field<2> field = refine_root_down(*points, root, options,
-                                    SearchAsRefined(*points, job.candidate_limit, search));
-  // Leaves at the deepest level were never offered to the predicate.
-  if (search.deepest_leaves) {
-    for (const NodeId leaf : field.tree().leaves())
-      if (field.tree().node(leaf).level == Tree<2>::max_depth)
-        search.leaf(field.tree().node(leaf), field.tree().box(leaf), field.candidates(leaf),
-                    nullptr);
-  }
+  NearestRefinement rule;
+  rule.limit = job.candidate_limit;
+  rule.max_leaves = job.max_leaves;
+  rule.progress = job.progress;
+  Field<2> field = refine_for_nearest<2>(
+      *points, root, rule,
+      [&](const Node<2>& node, const Box<2>& box, std::span<const PointId> nearest) {
+        search.leaf(node, box, nearest);
+      });
   std::vector<std::uint64_t> found = search.finish(field.tree().box(Tree<2>::root()));
   seconds.emplace_back("refine and search", clock.lap());
 

@@ -46,7 +46,9 @@ void write_voronoi(const VoronoiEdges3d& mesh, std::span<const Vec<3>> sites,
   if (!paths.stats.empty()) {
     std::ostream& out = staged.open(paths.stats);
     out << "{\n  \"sites\": " << sites.size() << ",\n  \"duplicates\": " << mesh.duplicates
-        << ",\n  \"edges\": " << mesh.edges.size()
+        << ",\n  \"leaves\": " << mesh.leaves
+        << ",\n  \"triangulated_leaves\": " << mesh.triangulated_leaves
+        << ",\n  \"shared_sites\": " << mesh.shared_sites << ",\n  \"edges\": " << mesh.edges.size()
         << ",\n  \"tetrahedra\": " << mesh.tetrahedra.size() << ",\n  \"seconds\": ";
     write_seconds_json(mesh.seconds, out);
     out << "\n}\n";

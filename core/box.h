@@ -23,6 +23,9 @@ struct Box {
   Vec<D> clamp(const Vec<D>& x) const { return x.cwiseMax(lo).cwiseMin(hi); }
 };
 
+/// The part of space a Voronoi-dual test is about: a closed box, or everything outside it.
+enum class Region { inside, outside };
+
 /// A cube given by its lower corner and edge length: how a root is specified.
 template <int D>
 struct Cube {

@@ -16,9 +16,6 @@ namespace cdf {
 /// longer lists are first cut to a triangulation's two apexes (see delaunay.h).
 inline constexpr std::size_t max_voronoi_others = 30;
 
-/// The part of the plane a test is about: a closed box, or everything outside it.
-enum class Region { inside, outside };
-
 /// Whether some point x of the region (the closed `box`, or the open outside of it) is strictly
 /// nearer to p and q than to every site of `others`, and as near to p as to q. Such an x lies on
 /// a Voronoi edge of positive length between p and q of the diagram of {p, q} + others, and of

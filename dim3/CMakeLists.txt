@@ -1,7 +1,7 @@
 cdf_add_library(dim3
-  SOURCES generators.cpp obj_io.cpp offset_surface_io.cpp offset_surfaces.cpp stl_io.cpp tetrahedra_vtu.cpp tetrahedralization.cpp
+  SOURCES generators.cpp obj_io.cpp offset_surface_io.cpp offset_surfaces.cpp stl_io.cpp tetrahedra_vtu.cpp tetrahedralization.cpp voronoi_vertices.cpp
           triangle_mesh.cpp vdb_io.cpp
-  HEADERS generators.h offset_surface_io.h offset_surfaces.h tetrahedra_vtu.h tetrahedralization.h triangle_mesh.h vdb_io.h
+  HEADERS generators.h offset_surface_io.h offset_surfaces.h tetrahedra_vtu.h perturbed_in_sphere.h tetrahedralization.h triangle_mesh.h vdb_io.h voronoi_vertices.h
   DEPENDS cdf::core)
 # Debian's libopenvdb-dev ships its find module in the multiarch cmake/OpenVDB folder; the module
 # sets BUILD_SHARED_LIBS, so it runs after the library is made. OpenVDB stays private: no header

@@ -82,24 +82,7 @@ class Builder {
       if (!dead_[t] && std::find(v.begin(), v.end(), infinite) == v.end())
         out.tetrahedra.push_back(v);
     }
-    // Each edge is in several tetrahedra: bucketed by its lower site, then each short bucket
-    // sorted and made unique.
-    std::vector<std::uint32_t> begin(sites_.size() + 1, 0);
-    const auto for_each_edge = [&](auto&& visit) {
-      for (const auto& v : out.tetrahedra)
-        for (int a = 0; a < 4; ++a)
-          for (int b = a + 1; b < 4; ++b) visit(std::min(v[a], v[b]), std::max(v[a], v[b]));
-    };
-    for_each_edge([&](std::uint32_t lo, std::uint32_t) { ++begin[lo + 1]; });
-    for (std::size_t i = 0; i < sites_.size(); ++i) begin[i + 1] += begin[i];
-    std::vector<std::uint32_t> upper(begin.back()), fill(begin.begin(), begin.end() - 1);
-    for_each_edge([&](std::uint32_t lo, std::uint32_t hi) { upper[fill[lo]++] = hi; });
-    for (std::uint32_t lo = 0; lo < sites_.size(); ++lo) {
-      const auto first = upper.begin() + begin[lo], last = upper.begin() + begin[lo + 1];
-      std::sort(first, last);
-      for (auto it = first; it != last; ++it)
-        if (it == first || *it != *(it - 1)) out.edges.push_back({lo, *it});
-    }
+    out.edges = tetrahedra_edges(out.tetrahedra, sites_.size());
     return out;
   }
 
@@ -270,6 +253,30 @@ std::vector<std::size_t> first_spanning_sites(std::span<const Vec<3>> sites,
 }
 
 }  // namespace
+
+std::vector<std::array<std::uint32_t, 2>> tetrahedra_edges(
+    std::span<const std::array<std::uint32_t, 4>> tetrahedra, std::size_t site_count) {
+  // Each edge is in several tetrahedra: bucketed by its lower site, then each short bucket
+  // sorted and made unique.
+  std::vector<std::uint32_t> begin(site_count + 1, 0);
+  const auto for_each_edge = [&](auto&& visit) {
+    for (const auto& v : tetrahedra)
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b) visit(std::min(v[a], v[b]), std::max(v[a], v[b]));
+  };
+  for_each_edge([&](std::uint32_t lo, std::uint32_t) { ++begin[lo + 1]; });
+  for (std::size_t i = 0; i < site_count; ++i) begin[i + 1] += begin[i];
+  std::vector<std::uint32_t> upper(begin.back()), fill(begin.begin(), begin.end() - 1);
+  for_each_edge([&](std::uint32_t lo, std::uint32_t hi) { upper[fill[lo]++] = hi; });
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  for (std::uint32_t lo = 0; lo < site_count; ++lo) {
+    const auto first = upper.begin() + begin[lo], last = upper.begin() + begin[lo + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last; ++it)
+      if (it == first || *it != *(it - 1)) edges.push_back({lo, *it});
+  }
+  return edges;
+}
 
 std::optional<Tetrahedralization> delaunay_tetrahedralization(
     std::span<const Vec<3>> sites, std::span<const std::uint32_t> order) {

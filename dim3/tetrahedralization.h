@@ -22,6 +22,10 @@ struct Tetrahedralization {
   std::vector<std::array<std::uint32_t, 2>> edges;
 };
 
+/// The edges of tetrahedra over sites 0 .. site_count - 1, sorted, i < j.
+std::vector<std::array<std::uint32_t, 2>> tetrahedra_edges(
+    std::span<const std::array<std::uint32_t, 4>> tetrahedra, std::size_t site_count);
+
 /// Sites inserted in the order given (a spatial order keeps the walks short), starting from the
 /// first four that span space. Co-spherical sites get the one tetrahedralisation that the
 /// perturbed in-sphere test defines (dim3/perturbed_in_sphere.h), whatever the order: CGAL's.

@@ -226,6 +226,9 @@ if "$cdfmesh" voronoi --dim 3 --points "$work/cube.txt" --out-edges "$work/v3.cs
   [ "$(grep -c ',8$' "$work/v3.csv")" -eq 8 ] && pass || fail "3D voronoi centre edges"
   /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['tetrahedra'] == 12 and s['duplicates'] == 1" "$work/v3.json" && pass || fail "3D voronoi stats"
   grep -q 'NumberOfCells="12"' "$work/v3.vtu" && pass || fail "3D voronoi vtu"
+  /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['leaves'] > 1" "$work/v3.json" && pass || fail "3D voronoi octree leaves"
+  "$cdfmesh" voronoi --dim 3 --method incremental --points "$work/cube.txt" --out-edges "$work/v3i.csv" > /dev/null &&
+    cmp -s "$work/v3.csv" "$work/v3i.csv" && pass || fail "3D voronoi methods agree"
 else
   fail "3D voronoi run"
 fi
@@ -235,6 +238,9 @@ bad "3D voronoi three sites" "at least 4 distinct sites, got 3" $(printf '0 0 0\
 bad "3D voronoi nan" "nan3.txt:2" $(printf "0 0 0\n0 nan 1\n" > "$work/nan3.txt"; voronoi --dim 3 --points "$work/nan3.txt")
 bad "3D voronoi poly" "--poly: not available with --dim 3" $(voronoi --dim 3 --points "$work/cube.txt" --poly "$work/line.poly")
 bad "3D voronoi root" "site 1 lies outside the root" $(voronoi --dim 3 --points "$work/cube.txt" --root 0,0,0,0.99)
+bad "3D voronoi method" "expected octree or incremental" $(voronoi --dim 3 --points "$work/cube.txt" --method delaunay)
+bad "2D voronoi method" "--method: only with --dim 3" $(voronoi --points "$work/dup.txt" --method octree)
+bad "3D voronoi leaf limit" "more than 1 leaves" $(voronoi --dim 3 --points "$work/cube.txt" --max-leaves 1)
 
 # 3D offset surfaces, from points and from STL and OBJ meshes.
 printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n' > "$work/tri.stl"
