@@ -5,6 +5,7 @@
 
 #include "core/distinct_sites.h"
 #include "core/errors.h"
+#include "core/nearest_descent.h"
 #include "core/nearest_refinement.h"
 #include "core/robust_predicates.h"
 #include "core/root.h"
@@ -61,10 +62,9 @@ std::vector<std::array<std::uint32_t, 4>> octree_tetrahedra(const PointSet<3>& p
   // 64^3 cells around nearly co-spherical sites; 4 keeps the leaves few (measured on uniform,
   // clustered and sphere sites), and the lists left long go to the shared tetrahedralisation.
   rule.resolution = 4;
-  rule.cut_limit = quadruple_limit;
   rule.max_leaves = job.max_leaves;
   rule.progress = job.progress;
-  const Field<3> field = refine_for_nearest<3>(
+  const Tree<3> tree = descend_for_nearest<3>(
       points, root, rule,
       [&](const Node<3>& node, const Box<3>& box, std::span<const PointId> nearest) {
         if (nearest.size() <= quadruple_limit) {
@@ -75,7 +75,7 @@ std::vector<std::array<std::uint32_t, 4>> octree_tetrahedra(const PointSet<3>& p
         }
         if (on_root_boundary(node)) share(nearest);
       });
-  out.leaves = field.tree().leaf_count();
+  out.leaves = tree.leaf_count();
   out.triangulated_leaves = long_leaves.size();
   out.shared_sites = shared.size();
   std::sort(long_leaves.begin(), long_leaves.end());
@@ -85,11 +85,11 @@ std::vector<std::array<std::uint32_t, 4>> octree_tetrahedra(const PointSet<3>& p
     local[i] = sites[index(shared[i])];
     order[i] = i;
   }
-  const Box<3> root_box = field.tree().root_box();
+  const Box<3> root_box = tree.root_box();
   if (const auto t = delaunay_tetrahedralization(local, order)) {
     for (const auto& v : t->tetrahedra) {
       const Circumcentre c({local[v[0]], local[v[1]], local[v[2]], local[v[3]]});
-      if (!c.in(root_box) || in_marked_leaf(field.tree(), Tree<3>::root(), c, long_leaves)) {
+      if (!c.in(root_box) || in_marked_leaf(tree, Tree<3>::root(), c, long_leaves)) {
         std::array<std::uint32_t, 4> q{index(shared[v[0]]), index(shared[v[1]]),
                                        index(shared[v[2]]), index(shared[v[3]])};
         std::sort(q.begin(), q.end());

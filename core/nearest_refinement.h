@@ -26,12 +26,20 @@ struct NearestRefinement {
   /// Cells stop splitting once this many times smaller than the spacing of their nearest sites
   /// or their distance to them.
   double resolution = 64;
-  /// Lists longer than this may be handed on uncut (a superset still), where cutting them would
-  /// cost more than the visitor saves.
-  std::size_t cut_limit = std::numeric_limits<std::size_t>::max();
   std::size_t max_leaves = std::size_t{1} << 26;
   std::function<void(std::size_t)> progress;
 };
+
+/// The least squared distance between two of the sites: what a split must be finer than to part
+/// them.
+template <int D>
+double spacing2(const PointSet<D>& points, std::span<const PointId> sites) {
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < sites.size(); ++i)
+    for (std::size_t j = i + 1; j < sites.size(); ++j)
+      least = std::min(least, dist2<D>(points[sites[i]], points[sites[j]]));
+  return least;
+}
 
 namespace detail {
 
@@ -52,14 +60,10 @@ class NearestSplit {
     return true;
   }
 
-  /// The cut list of a leaf never offered to the rule (or its candidates, beyond the cut limit).
+  /// The cut list of a leaf never offered to the rule.
   std::span<const PointId> cut(const Box<D>& box, std::span<const PointId> candidates) {
     nearest_.clear();
-    const std::size_t enough = rule_.cut_limit == std::numeric_limits<std::size_t>::max()
-                                   ? rule_.cut_limit
-                                   : rule_.cut_limit + 1;
-    cut_.cut(points_, box, candidates, nearest_, enough);
-    if (nearest_.size() > rule_.cut_limit) nearest_.assign(candidates.begin(), candidates.end());
+    cut_.cut(points_, box, candidates, nearest_);
     return nearest_;
   }
 
@@ -77,11 +81,7 @@ class NearestSplit {
     nearest_.clear();
     cut_.cut(points_, box, c.candidates, nearest_, limit + 1);
     if (nearest_.size() <= limit) return false;
-    double spacing2 = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < nearest_.size(); ++i)
-      for (std::size_t j = i + 1; j < nearest_.size(); ++j)
-        spacing2 = std::min(spacing2, dist2<D>(points_[nearest_[i]], points_[nearest_[j]]));
-    return far > spacing2 || keep(box, c.candidates);
+    return far > spacing2<D>(points_, nearest_) || keep(box, c.candidates);
   }
 
   bool keep(const Box<D>& box, std::span<const PointId> candidates) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -99,6 +100,7 @@ std::array<std::uint32_t, 4> sorted(std::array<std::uint32_t, 4> v) {
 void centred_quadruples(std::span<const Vec<3>> sites, std::span<const PointId> c,
                         const Box<3>& box, std::vector<std::array<std::uint32_t, 4>>& out) {
   const std::size_t k = c.size();
+  assert(k <= quadruple_limit);
   for (std::size_t i = 0; i < k; ++i) {
     for (std::size_t j = i + 1; j < k; ++j) {
       for (std::size_t l = j + 1; l < k; ++l) {

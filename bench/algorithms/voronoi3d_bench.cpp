@@ -1,7 +1,7 @@
-/// 3D Voronoi-dual edges (thesis 6.2) against CGAL's Delaunay_triangulation_3 (incremental,
-/// exact predicates, spatial sort), in one run: uniform and clustered sites in the unit cube,
-/// 1k to 1M, and points on one sphere (every in-sphere test nearly degenerate), 1k and 10k.
-/// Where CGAL is not installed only cdfmesh runs.
+/// 3D Voronoi-dual edges (thesis 6.2), from the octree and by incremental insertion, against
+/// CGAL's Delaunay_triangulation_3 (incremental, exact predicates, spatial sort), in one run:
+/// uniform and clustered sites in the unit cube, 1k to 1M, and points on one sphere (every
+/// in-sphere test nearly degenerate), 1k and 10k. Where CGAL is not installed only cdfmesh runs.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -40,12 +40,16 @@ const std::vector<cdf::Vec<3>>& sites(const std::string& kind, int n) {
   return cache.emplace(std::pair{kind, n}, std::move(s)).first->second;
 }
 
-void cdf_voronoi(benchmark::State& state, const std::string& kind) {
+void cdf_voronoi(benchmark::State& state, const std::string& kind, cdf::Voronoi3dMethod method) {
   const auto& s = sites(kind, int(state.range(0)));
-  std::vector<std::array<std::uint32_t, 2>> edges;
-  for (auto _ : state) edges = cdf::voronoi_edges_3d(s).edges;
+  cdf::VoronoiJob3d job;
+  job.method = method;
+  cdf::VoronoiEdges3d mesh;
+  for (auto _ : state) mesh = cdf::voronoi_edges_3d(s, job);
+  const auto& edges = mesh.edges;
   state.counters["sites"] = double(s.size());
   state.counters["edges"] = double(edges.size());
+  state.counters["leaves"] = double(mesh.leaves);
 #ifdef CDF_HAVE_CGAL
   // The same edges as the oracle (up to 100k sites; beyond, the check doubles the run).
   if (s.size() <= 100000)
@@ -72,14 +76,16 @@ void cgal_delaunay(benchmark::State& state, const std::string& kind) {
 
 const bool registered = [] {
   for (const std::string kind : {"uniform", "clustered", "sphere"}) {
-    auto add = [&](const std::string& code, auto fn) {
-      benchmark::RegisterBenchmark(("BM_Voronoi3d/" + code + "/" + kind).c_str(), fn, kind)
+    auto add = [&](const std::string& code, auto fn, auto... method) {
+      benchmark::RegisterBenchmark(("BM_Voronoi3d/" + code + "/" + kind).c_str(), fn, kind,
+                                   method...)
           ->RangeMultiplier(10)
           ->Range(1000, kind == "sphere" ? 10000 : 1000000)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     };
-    add("cdfmesh", cdf_voronoi);
+    add("octree", cdf_voronoi, cdf::Voronoi3dMethod::octree);
+    add("incremental", cdf_voronoi, cdf::Voronoi3dMethod::incremental);
 #ifdef CDF_HAVE_CGAL
     add("cgal", cgal_delaunay);
 #endif
