@@ -72,34 +72,34 @@ Field<D> compute_surface_out(const PointSet<D>& points, Tree<D> tree, int subsam
   CellEvaluator<D> evaluator(points, t, subsamples);
   const std::size_t n = graph.leaves.size();
 
-  // Phase 1: propagation. A leaf's set only grows in what it has seen and its bound only
-  // tightens, so a point it rejects once it rejects for good, and the queue empties.
-  // Per-leaf sets change size as the wave passes; their vectors are working state only.
-  std::vector<std::vector<PointId>> kept(n);
+  // Phase 1: propagation. Each leaf keeps one point and its farthest-corner distance, an upper
+  // bound of dmax2; a neighbour takes the point when it lowers its own bound and passes it on.
+  // Bounds only fall, over finitely many points, so the queue empties.
+  std::vector<Box<D>> boxes(n);
+  for (std::uint32_t r = 0; r < n; ++r) boxes[r] = t.box(graph.leaves[r]);
+  std::vector<PointId> witness(n, PointId(0));
   std::vector<double> bound(n, std::numeric_limits<double>::infinity());
   std::vector<char> queued(n, 0);
   std::deque<std::uint32_t> queue;
-  std::vector<PointId> merged, filtered;
   for (std::uint32_t r = 0; r < n; ++r) {
-    const auto held = graph.held(r);
-    if (held.empty()) continue;
-    bound[r] = evaluator.evaluate(t.node(graph.leaves[r]), held, kept[r]).dmax2;
-    queue.push_back(r);
-    queued[r] = 1;
+    for (const PointId p : graph.held(r)) {
+      const double d = max_dist2<D>(points[p], boxes[r]);
+      if (d < bound[r]) bound[r] = d, witness[r] = p;
+    }
+    if (!graph.held(r).empty()) {
+      queue.push_back(r);
+      queued[r] = 1;
+    }
   }
   while (!queue.empty()) {
     const std::uint32_t r = queue.front();
     queue.pop_front();
     queued[r] = 0;
     for (std::uint32_t m : graph.around(r)) {
-      merged.clear();
-      std::set_union(kept[m].begin(), kept[m].end(), kept[r].begin(), kept[r].end(),
-                     std::back_inserter(merged));
-      if (merged.size() == kept[m].size()) continue;
-      filtered.clear();
-      bound[m] = evaluator.evaluate(t.node(graph.leaves[m]), merged, filtered).dmax2;
-      if (filtered == kept[m]) continue;
-      kept[m].swap(filtered);
+      const double d = max_dist2<D>(points[witness[r]], boxes[m]);
+      if (!(d < bound[m])) continue;
+      bound[m] = d;
+      witness[m] = witness[r];
       if (!queued[m]) {
         queue.push_back(m);
         queued[m] = 1;
@@ -113,7 +113,7 @@ Field<D> compute_surface_out(const PointSet<D>& points, Tree<D> tree, int subsam
   std::vector<NodeId> stack;
   std::vector<PointId> gathered, result;
   for (std::uint32_t r = 0; r < n; ++r) {
-    const Box<D> home = t.box(graph.leaves[r]);
+    const Box<D>& home = boxes[r];
     const double reach = bound[r] * (1 + 1e-9);
     gathered.clear();
     stack.assign(1, Tree<D>::root());

@@ -9,12 +9,14 @@ namespace cdf {
 
 /// Computes the field over every leaf of `tree` surface-out.
 ///
-/// Phase 1 is the thesis's propagation: each leaf keeps the points offered by its neighbours
-/// that pass its current candidate test, and passes changes on. It gives every leaf the points
-/// closest somewhere in it, hence an upper bound U of dmax2, but not always every candidate: a
-/// large leaf can have candidates that none of its small neighbours keeps. Phase 2 completes each
-/// leaf from the points within sqrt(U) of it, found by a walk down the tree that prunes by
-/// distance, so the result equals the root-down field bit for bit.
+/// Phase 1 is the thesis's propagation carried with one point per leaf: a leaf keeps the point
+/// offered by its neighbours whose farthest-corner distance is least, and passes a better one
+/// on. Any one point's farthest-corner distance bounds dmax2 from above, so every leaf ends with
+/// an upper bound U. (Propagating whole candidate sets, the thesis's way, gives no more: it
+/// misses candidates of a large leaf that none of its small neighbours keeps, and merging the
+/// sets as the wave passes costs far more.) Phase 2 completes each leaf from the points within
+/// sqrt(U) of it, found by a walk down the tree that prunes by distance, so the result equals
+/// the root-down field bit for bit.
 ///
 /// @pre points outlive the returned field; 1 <= subsamples <= 64
 /// @throw InputError for an empty point set
