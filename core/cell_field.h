@@ -46,8 +46,9 @@ class CellEvaluator {
   CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, int subsamples);
 
   /// @param cell the cell to evaluate
-  /// @param in   points to consider, ascending; must include the cell's candidates
-  /// @param out  the cell's candidates are appended here, ascending
+  /// @param in   points to consider, in any order; must include the cell's candidates
+  /// @param out  the cell's candidates are appended here, in the order of `in` (ascending
+  ///             where it is, as the field stores them)
   /// @pre !in.empty()
   CellBounds evaluate(const Node<D>& cell, std::span<const PointId> in, std::vector<PointId>& out);
 

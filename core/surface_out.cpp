@@ -84,7 +84,10 @@ Field<D> compute_surface_out(const PointSet<D>& points, Tree<D> tree, int subsam
   for (std::uint32_t r = 0; r < n; ++r) {
     for (const PointId p : graph.held(r)) {
       const double d = max_dist2<D>(points[p], boxes[r]);
-      if (d < bound[r]) bound[r] = d, witness[r] = p;
+      if (d < bound[r]) {
+        bound[r] = d;
+        witness[r] = p;
+      }
     }
     if (!graph.held(r).empty()) {
       queue.push_back(r);
@@ -128,9 +131,11 @@ Field<D> compute_surface_out(const PointSet<D>& points, Tree<D> tree, int subsam
       }
       for (int k = 0; k < Dim<D>::children; ++k) stack.push_back(t.child(q, k));
     }
-    std::sort(gathered.begin(), gathered.end());
+    // The bounds are minima, so the gathering order does not change them; the (shorter) result
+    // is sorted instead of what was gathered.
     result.clear();
     const CellBounds b = evaluator.evaluate(t.node(graph.leaves[r]), gathered, result);
+    std::sort(result.begin(), result.end());
     field.assign(graph.leaves[r], b, result);
   }
   field.finish();
