@@ -33,6 +33,31 @@ bool in_marked_leaf(const Tree<3>& tree, NodeId n, const Circumcentre& c,
   return false;
 }
 
+/// Appends the tetrahedra of the sites in `shared` (sorted indices) whose circumcentre lies
+/// outside the root or in one of the marked leaves: exactly the Delaunay tetrahedra centred
+/// there, when `shared` holds every site nearest somewhere in those regions.
+void shared_tetrahedra(const Tree<3>& tree, std::span<const Vec<3>> sites,
+                       std::span<const PointId> shared, std::span<const std::uint64_t> marked,
+                       std::vector<std::array<std::uint32_t, 4>>& found) {
+  std::vector<Vec<3>> local(shared.size());
+  std::vector<std::uint32_t> order(shared.size());
+  for (std::uint32_t i = 0; i < shared.size(); ++i) {
+    local[i] = sites[index(shared[i])];
+    order[i] = i;
+  }
+  const auto t = delaunay_tetrahedralization(local, order);
+  if (!t) return;
+  const Box<3> root = tree.root_box();
+  for (const auto& v : t->tetrahedra) {
+    const Circumcentre c({local[v[0]], local[v[1]], local[v[2]], local[v[3]]});
+    if (c.in(root) && !in_marked_leaf(tree, Tree<3>::root(), c, marked)) continue;
+    std::array<std::uint32_t, 4> q{index(shared[v[0]]), index(shared[v[1]]), index(shared[v[2]]),
+                                   index(shared[v[3]])};
+    std::sort(q.begin(), q.end());
+    found.push_back(q);
+  }
+}
+
 /// The Delaunay tetrahedra from the octree (thesis 6.2): each leaf, with its candidates cut to
 /// those that may be nearest in it, finds the tetrahedra whose circumcentre it holds. Two kinds
 /// of region are decided together, by one tetrahedralisation of the sites nearest in them: the
@@ -79,24 +104,7 @@ std::vector<std::array<std::uint32_t, 4>> octree_tetrahedra(const PointSet<3>& p
   out.triangulated_leaves = long_leaves.size();
   out.shared_sites = shared.size();
   std::sort(long_leaves.begin(), long_leaves.end());
-  std::vector<Vec<3>> local(shared.size());
-  std::vector<std::uint32_t> order(shared.size());
-  for (std::uint32_t i = 0; i < shared.size(); ++i) {
-    local[i] = sites[index(shared[i])];
-    order[i] = i;
-  }
-  const Box<3> root_box = tree.root_box();
-  if (const auto t = delaunay_tetrahedralization(local, order)) {
-    for (const auto& v : t->tetrahedra) {
-      const Circumcentre c({local[v[0]], local[v[1]], local[v[2]], local[v[3]]});
-      if (!c.in(root_box) || in_marked_leaf(tree, Tree<3>::root(), c, long_leaves)) {
-        std::array<std::uint32_t, 4> q{index(shared[v[0]]), index(shared[v[1]]),
-                                       index(shared[v[2]]), index(shared[v[3]])};
-        std::sort(q.begin(), q.end());
-        found.push_back(q);
-      }
-    }
-  }
+  shared_tetrahedra(tree, sites, shared, long_leaves, found);
   // A circumcentre on a face shared by leaves is found in each.
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());
