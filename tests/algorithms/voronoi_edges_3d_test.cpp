@@ -52,6 +52,10 @@ TEST(VoronoiEdges3d, BothMethodsGiveCgalsEdges) {
   std::vector<Vec<3>> jittered = lattice(7);
   for (Vec<3>& p : jittered)
     if (rng() % 3 == 0) p[int(rng() % 3)] += (rng() % 2 ? 1 : -1) * 0x1p-40;
+  // Far from 1 both ways: products overflow or underflow double, the exact stage decides.
+  std::vector<Vec<3>> huge = coords(test::uniform<3>(300, 8)), tiny = huge;
+  for (Vec<3>& p : huge) p *= 1e150;
+  for (Vec<3>& p : tiny) p *= 1e-150;
   const std::vector<std::pair<std::string, std::vector<Vec<3>>>> inputs = {
       {"uniform 5000", coords(test::uniform<3>(5000, 1))},
       {"clustered 5000", coords(test::clustered<3>(5000, 2))},
@@ -59,7 +63,9 @@ TEST(VoronoiEdges3d, BothMethodsGiveCgalsEdges) {
       {"fibonacci sphere 3000", coords(sphere_points(Vec<3>::Constant(0.5), 0.4, 3000))},
       {"lattice 10^3", lattice(10)},
       {"jittered lattice 7^3", jittered},
-      {"one sphere", on_one_sphere()}};
+      {"one sphere", on_one_sphere()},
+      {"uniform 300 at 1e150", huge},
+      {"uniform 300 at 1e-150", tiny}};
   for (const auto& [name, sites] : inputs) {
     SCOPED_TRACE(name);
     const auto expected = test::cgal_delaunay_edges(sites);
