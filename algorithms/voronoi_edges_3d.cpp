@@ -5,7 +5,6 @@
 
 #include "core/distinct_sites.h"
 #include "core/errors.h"
-#include "core/nearest_descent.h"
 #include "core/nearest_refinement.h"
 #include "core/robust_predicates.h"
 #include "core/root.h"
@@ -89,7 +88,7 @@ std::vector<std::array<std::uint32_t, 4>> octree_tetrahedra(const PointSet<3>& p
   rule.resolution = 4;
   rule.max_leaves = job.max_leaves;
   rule.progress = job.progress;
-  const Tree<3> tree = descend_for_nearest<3>(
+  const Tree<3> tree = refine_for_nearest<3>(
       points, root, rule,
       [&](const Node<3>& node, const Box<3>& box, std::span<const PointId> nearest) {
         if (nearest.size() <= quadruple_limit) {

@@ -280,12 +280,12 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   rule.limit = job.candidate_limit;
   rule.max_leaves = job.max_leaves;
   rule.progress = job.progress;
-  Field<2> field = refine_for_nearest<2>(
+  Tree<2> tree = refine_for_nearest<2>(
       *points, root, rule,
       [&](const Node<2>& node, const Box<2>& box, std::span<const PointId> nearest) {
         search.leaf(node, box, nearest);
       });
-  std::vector<std::uint64_t> found = search.finish(field.tree().box(Tree<2>::root()));
+  std::vector<std::uint64_t> found = search.finish(tree.root_box());
   seconds.emplace_back("refine and search", clock.lap());
 
   std::vector<std::array<std::uint32_t, 2>> graph(found.size());
@@ -321,7 +321,7 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   VoronoiMesh mesh{std::move(points),
                    site_count,
                    std::move(distinct.input_index),
-                   std::move(field),
+                   std::move(tree),
                    {},
                    {},
                    counts,

@@ -12,8 +12,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/field.h"
 #include "core/stopwatch.h"
+#include "core/tree.h"
 #include "dim2/ghost_points.h"
 #include "dim2/poly_io.h"
 
@@ -41,12 +41,12 @@ struct VoronoiCounts {
 };
 
 struct VoronoiMesh {
-  /// The distinct sites in input order, then the ghosts: the points of the field.
+  /// The distinct sites in input order, then the ghosts: the sites of the search.
   std::unique_ptr<PointSet<2>> points;
   std::size_t site_count = 0;
-  std::vector<std::uint32_t> input_index;  ///< per distinct site, its index in the input
-  Field<2> field;
-  std::vector<std::array<std::uint32_t, 2>> edges;      ///< input indices, i < j, sorted
+  std::vector<std::uint32_t> input_index;           ///< per distinct site, its index in the input
+  Tree<2> tree;                                     ///< the quadtree the search refined
+  std::vector<std::array<std::uint32_t, 2>> edges;  ///< input indices, i < j, sorted
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< input indices, counter-clockwise
   VoronoiCounts counts;
   PhaseSeconds seconds;

@@ -43,7 +43,7 @@ int run_voronoi_case(const std::string& name, const std::filesystem::path& dir) 
   Progress progress(c.name);
   c.job.progress = [&](std::size_t n) { progress(n); };
   const VoronoiMesh mesh = mesh_voronoi(c.input.sites, c.job);
-  progress.finish(mesh.field.tree().leaf_count());
+  progress.finish(mesh.tree.leaf_count());
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());

@@ -86,7 +86,7 @@ int run_voronoi(const std::vector<std::string>& args) {
   Progress progress("voronoi");
   job.progress = [&](std::size_t n) { progress(n); };
   const VoronoiMesh mesh = mesh_voronoi(input.sites, job);
-  progress.finish(mesh.field.tree().leaf_count());
+  progress.finish(mesh.tree.leaf_count());
   write_voronoi(mesh, input,
                 {get(vm, "out-edges"), get(vm, "out-svg"), get(vm, "out-vtu"), get(vm, "out-stats"),
                  vm.count("svg-quadtree") > 0, std::nullopt});

@@ -16,15 +16,15 @@ void write_voronoi(const VoronoiMesh& mesh, const VoronoiInput& input, const Vor
   if (!paths.svg.empty()) {
     const auto ghosts = mesh.points->coords().subspan(mesh.site_count);
     const VoronoiPicture picture{input.sites, ghosts, mesh.edges, input.segments,
-                                 paths.svg_quadtree ? &mesh.field : nullptr};
-    write_voronoi_svg(picture, paths.window ? *paths.window : mesh.field.tree().root_box(),
+                                 paths.svg_quadtree ? &mesh.tree : nullptr};
+    write_voronoi_svg(picture, paths.window ? *paths.window : mesh.tree.root_box(),
                       staged.open(paths.svg));
   }
   if (!paths.stats.empty()) {
     std::ostream& out = staged.open(paths.stats);
     const VoronoiCounts& c = mesh.counts;
     out << "{\n  \"sites\": " << input.sites.size() << ",\n  \"duplicates\": " << c.duplicates
-        << ",\n  \"ghosts\": " << c.ghosts << ",\n  \"leaves\": " << mesh.field.tree().leaf_count()
+        << ",\n  \"ghosts\": " << c.ghosts << ",\n  \"leaves\": " << mesh.tree.leaf_count()
         << ",\n  \"pair_tests\": " << c.pair_tests
         << ",\n  \"triangulated_leaves\": " << c.triangulated_leaves
         << ",\n  \"outside_sites\": " << c.outside_sites << ",\n  \"edges\": " << mesh.edges.size()
@@ -66,7 +66,7 @@ std::string voronoi_summary(const VoronoiEdges3d& mesh) {
 std::string voronoi_summary(const VoronoiMesh& mesh) {
   std::string s = std::to_string(mesh.site_count) + " sites, " +
                   std::to_string(mesh.counts.ghosts) + " ghosts, " +
-                  std::to_string(mesh.field.tree().leaf_count()) + " leaves, " +
+                  std::to_string(mesh.tree.leaf_count()) + " leaves, " +
                   std::to_string(mesh.edges.size()) + " edges, " +
                   std::to_string(mesh.triangles.size()) + " triangles";
   if (mesh.counts.duplicates)

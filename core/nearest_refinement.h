@@ -1,22 +1,24 @@
 /// @file
 /// The refinement of the Voronoi-dual search (thesis 4.2, step 6a; 6.2 in space), in any
-/// dimension: a cell splits while more than a limit of its candidates may be nearest somewhere
-/// in it and it is not yet much smaller than their spacing or its distance to them. Below that,
-/// splitting no longer separates them (co-circular or co-spherical sites stay together at any
-/// depth), and the leaf's exact test takes over. Each leaf is handed to that test as it is made,
-/// with the list its split decision cut (thesis: refinement "terminating whenever an edge is
-/// known").
+/// dimension: a cell splits while more than a limit of the sites that may be nearest in it
+/// remain and it is not yet much smaller than their spacing or its distance to them. Below
+/// that, splitting no longer separates them (co-circular or co-spherical sites stay together at
+/// any depth), and the leaf's exact test takes over. Each leaf is handed to that test as it is
+/// made (thesis: refinement "terminating whenever an edge is known").
 #pragma once
 
 #include <algorithm>
-#include <cmath>
+#include <array>
 #include <functional>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "core/cell_field.h"
 #include "core/dominance.h"
-#include "core/refine.h"
+#include "core/errors.h"
+#include "core/tree.h"
 
 namespace cdf {
 
@@ -41,63 +43,6 @@ double spacing2(const PointSet<D>& points, std::span<const PointId> sites) {
   return least;
 }
 
-namespace detail {
-
-template <int D, class Visit>
-class NearestSplit {
- public:
-  NearestSplit(const PointSet<D>& points, const NearestRefinement& rule, Visit& visit)
-      : points_(points), rule_(rule), visit_(visit) {}
-
-  bool operator()(const CellView<D>& c) {
-    const Box<D> box = c.tree.box(c.node);
-    if (!split(c, box)) {
-      visit_(c.node, box, std::span<const PointId>(nearest_));
-      return false;
-    }
-    // Children at the deepest level are never offered to the rule: they are visited after.
-    if (c.node.level + 1 == Tree<D>::max_depth) deepest_leaves = true;
-    return true;
-  }
-
-  /// The cut list of a leaf never offered to the rule.
-  std::span<const PointId> cut(const Box<D>& box, std::span<const PointId> candidates) {
-    nearest_.clear();
-    cut_.cut(points_, box, candidates, nearest_);
-    return nearest_;
-  }
-
-  bool deepest_leaves = false;
-
- private:
-  /// Whether the cell splits; when it does not, nearest_ holds its cut list.
-  bool split(const CellView<D>& c, const Box<D>& box) {
-    const double side = c.tree.side(c.node.level);
-    const double far = side * side * (rule_.resolution * rule_.resolution);
-    const std::size_t limit = rule_.limit;
-    if (c.candidates.size() <= limit || far < c.bounds.dmin2) return keep(box, c.candidates);
-    // Lists this long keep more than `limit` nearest anyway; the cut would cost their length.
-    if (c.candidates.size() > 8 * limit) return true;
-    nearest_.clear();
-    cut_.cut(points_, box, c.candidates, nearest_, limit + 1);
-    if (nearest_.size() <= limit) return false;
-    return far > spacing2<D>(points_, nearest_) || keep(box, c.candidates);
-  }
-
-  bool keep(const Box<D>& box, std::span<const PointId> candidates) {
-    cut(box, candidates);
-    return false;
-  }
-
-  const PointSet<D>& points_;
-  const NearestRefinement& rule_;
-  Visit& visit_;
-  std::vector<PointId> nearest_;
-  Undominated<D> cut_;
-};
-
-}  // namespace detail
-
 /// Whether a node's box lies along the boundary of the root: where the cells of sites reaching
 /// outside the root cross it.
 template <int D>
@@ -108,28 +53,120 @@ bool on_root_boundary(const Node<D>& node) {
   return false;
 }
 
-/// Refines the field of distinct sites over `root` for the Voronoi-dual search and calls
-/// `visit(node, box, nearest)` once per leaf, `nearest` being a superset of the sites nearest
-/// somewhere in the closed box.
+namespace detail {
+
+/// The descent behind refine_for_nearest: each level's children lists live in reused buffers.
+template <int D, class Visit>
+class NearestDescent {
+ public:
+  using Lists = std::array<std::vector<PointId>, Dim<D>::children>;
+
+  NearestDescent(const PointSet<D>& points, Tree<D>& tree, const NearestRefinement& rule,
+                 Visit& visit)
+      : points_(points),
+        tree_(tree),
+        rule_(rule),
+        visit_(visit),
+        evaluator_(points, tree, 1),
+        lists_(Tree<D>::max_depth + 1) {}
+
+  void run() {
+    std::vector<PointId> all(points_.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = PointId(i);
+    visit(Tree<D>::root(), all, 0);
+  }
+
+ private:
+  /// `list` holds every site nearest somewhere in the node's closed box; `dmin2` is the least
+  /// squared distance from the box to them.
+  void visit(NodeId n, const std::vector<PointId>& list, double dmin2) {
+    const Node<D> node = tree_.node(n);
+    const Box<D> box = tree_.box(node);
+    if (!splits(node, list, dmin2)) {
+      visit_(node, box, std::span<const PointId>(list));
+      return;
+    }
+    if (tree_.leaf_count() + Dim<D>::children - 1 > rule_.max_leaves)
+      throw LimitError("refinement would make more than " + std::to_string(rule_.max_leaves) +
+                       " leaves (raise the limit)");
+    const NodeId first = tree_.split(n);
+    if (rule_.progress && ++splits_ % 65536 == 0) rule_.progress(tree_.leaf_count());
+    Lists& theirs = lists_[node.level + 1];
+    std::array<double, Dim<D>::children> their_dmin2{};
+    if (list.size() > long_list) {
+      // The loose bound's filter, all children in one pass (the core's field evaluation).
+      std::array<CellBounds, Dim<D>::children> bounds;
+      evaluator_.evaluate_children(node, list, theirs, bounds);
+      for (int k = 0; k < Dim<D>::children; ++k) {
+        their_dmin2[k] = bounds[k].dmin2;
+        if (theirs[k].size() <= long_list) cut(NodeId{index(first) + std::uint32_t(k)}, theirs[k]);
+      }
+    } else {
+      for (int k = 0; k < Dim<D>::children; ++k) {
+        theirs[k] = list;
+        their_dmin2[k] = cut(NodeId{index(first) + std::uint32_t(k)}, theirs[k]);
+      }
+    }
+    for (int k = 0; k < Dim<D>::children; ++k)
+      visit(NodeId{index(first) + std::uint32_t(k)}, theirs[k], their_dmin2[k]);
+  }
+
+  /// A cell splits while more than `limit` sites may be nearest in it and it is not yet
+  /// `resolution` times smaller than their spacing or its distance to them.
+  bool splits(const Node<D>& node, const std::vector<PointId>& list, double dmin2) const {
+    if (list.size() <= rule_.limit || node.level == Tree<D>::max_depth) return false;
+    const double side = tree_.side(node.level);
+    const double far = side * side * (rule_.resolution * rule_.resolution);
+    if (far < dmin2) return false;
+    if (list.size() > long_list) return true;
+    // A cut list comes nearest first: its first limit + 1 sites are those a split must part.
+    return far > spacing2<D>(points_, std::span<const PointId>(list).first(rule_.limit + 1));
+  }
+
+  /// Cuts a child's list in place by dominance; returns the least squared distance from the
+  /// child's box to the sites kept (the site nearest the box is never dominated).
+  double cut(NodeId child, std::vector<PointId>& list) {
+    const Box<D> box = tree_.box(child);
+    scratch_.clear();
+    cut_.cut(points_, box, list, scratch_);
+    list.swap(scratch_);
+    double dmin2 = std::numeric_limits<double>::infinity();
+    for (const PointId p : list) dmin2 = std::min(dmin2, min_dist2<D>(points_[p], box));
+    return dmin2;
+  }
+
+  /// Lists longer than this are narrowed by the loose bound alone: the cut is quadratic in what
+  /// it keeps.
+  static constexpr std::size_t long_list = 64;
+
+  const PointSet<D>& points_;
+  Tree<D>& tree_;
+  const NearestRefinement& rule_;
+  Visit& visit_;
+  CellEvaluator<D> evaluator_;
+  std::vector<Lists> lists_;
+  std::vector<PointId> scratch_;
+  Undominated<D> cut_;
+  std::size_t splits_ = 0;
+};
+
+}  // namespace detail
+
+/// Refines a tree over `root` for the Voronoi-dual search of the distinct sites. No field is
+/// kept: each cell's list is narrowed from its parent's (the loose bound's filter while long,
+/// then the dominance cut), so deep cells filter a few sites instead of every candidate the
+/// loose bound keeps, and no lists are stored. `visit(node,
+/// box, list)` is called once per leaf; `list` is a superset of the sites nearest somewhere in the
+/// closed box, dominance-cut unless longer than 64.
 /// @throw LimitError when refinement would need more leaves than `max_leaves`
 template <int D, class Visit>
-Field<D> refine_for_nearest(const PointSet<D>& points, const Cube<D>& root,
-                            const NearestRefinement& rule, Visit&& visit) {
-  RefineOptions options;
-  options.min_leaf = std::ldexp(root.side, -Tree<D>::max_depth);
-  options.max_leaves = rule.max_leaves;
-  options.progress = rule.progress;
-  detail::NearestSplit<D, Visit> split(points, rule, visit);
-  Field<D> field = refine_root_down(points, root, options, std::ref(split));
-  if (split.deepest_leaves) {
-    for (const NodeId leaf : field.tree().leaves()) {
-      const Node<D>& node = field.tree().node(leaf);
-      if (node.level != Tree<D>::max_depth) continue;
-      const Box<D> box = field.tree().box(leaf);
-      visit(node, box, split.cut(box, field.candidates(leaf)));
-    }
-  }
-  return field;
+Tree<D> refine_for_nearest(const PointSet<D>& points, const Cube<D>& root,
+                           const NearestRefinement& rule, Visit&& visit) {
+  Tree<D> tree(root.lo, root.side);
+  tree.reserve(std::min(rule.max_leaves, points.size() * 16) * 8 / 7 + 1);
+  detail::NearestDescent<D, Visit> descent(points, tree, rule, visit);
+  descent.run();
+  return tree;
 }
 
 }  // namespace cdf

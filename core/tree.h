@@ -35,6 +35,8 @@ class Tree {
   Tree(const Vec<D>& lo, double side);
 
   std::size_t size() const { return nodes_.size(); }
+  /// Memory of the nodes, every node counted.
+  std::size_t bytes() const { return nodes_.size() * sizeof(Node<D>); }
   void reserve(std::size_t nodes) { nodes_.reserve(nodes); }
   std::size_t leaf_count() const { return leaf_count_; }
   const Node<D>& node(NodeId n) const { return nodes_[index(n)]; }

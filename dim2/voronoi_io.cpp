@@ -23,7 +23,7 @@ void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::o
   const SvgCanvas canvas(view);
   char buf[256];
   canvas.begin(out);
-  if (picture.quadtree) canvas.leaves(picture.quadtree->tree(), out);
+  if (picture.quadtree) canvas.leaves(*picture.quadtree, out);
   auto lines = [&](const char* colour, double stroke, auto&& pairs) {
     std::snprintf(buf, sizeof buf, "<g stroke=\"%s\" stroke-width=\"%.1f\">\n", colour, stroke);
     out << buf;

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "core/field.h"
+#include "core/tree.h"
 #include "dim2/ghost_points.h"
 
 namespace cdf {
@@ -25,7 +25,7 @@ struct VoronoiPicture {
   std::span<const Vec<2>> ghosts;
   std::span<const std::array<std::uint32_t, 2>> edges;
   std::span<const BoundarySegment> boundary;
-  const Field<2>* quadtree = nullptr;  ///< leaves drawn when given
+  const Tree<2>* quadtree = nullptr;  ///< leaves drawn when given
 };
 
 /// Standalone SVG of `view` (the root, or a close view), 800 px on its longer side, y up: quadtree

@@ -30,15 +30,15 @@ void cdf_voronoi(benchmark::State& state, const std::string& kind) {
   std::size_t leaves = 0, bytes = 0, triangulated = 0;
   for (auto _ : state) {
     const cdf::VoronoiMesh mesh = cdf::mesh_voronoi(s, {});
-    leaves = mesh.field.tree().leaf_count();
-    bytes = mesh.field.bytes();
+    leaves = mesh.tree.leaf_count();
+    bytes = mesh.tree.bytes();
     triangulated = mesh.counts.triangulated_leaves;
     edges = mesh.edges;
   }
   state.counters["sites"] = double(s.size());
   state.counters["edges"] = double(edges.size());
   state.counters["leaves"] = double(leaves);
-  state.counters["field_MB"] = double(bytes) / 1e6;
+  state.counters["tree_MB"] = double(bytes) / 1e6;
   state.counters["triangulated_leaves"] = double(triangulated);
   // The same edges as the oracle (checked up to 100k sites; 1M would take the oracle minutes).
   if (s.size() <= 100000) {

@@ -10,6 +10,6 @@ int main() {
     for (int j = 0; j < 4; ++j) sites.emplace_back(i, j);
   const cdf::VoronoiMesh mesh = cdf::mesh_voronoi(sites, {});
   std::printf("%zu edges, %zu triangles, %zu leaves\n", mesh.edges.size(), mesh.triangles.size(),
-              mesh.field.tree().leaf_count());
+              mesh.tree.leaf_count());
   return mesh.edges.size() == 33 && mesh.triangles.size() == 18 ? 0 : 1;
 }
