@@ -278,6 +278,7 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   EdgeSearch search(*points, counts);
   NearestRefinement rule;
   rule.limit = job.candidate_limit;
+  rule.cut_long_leaves = true;  // a leaf's pair test is quadratic in its list
   rule.max_leaves = job.max_leaves;
   rule.progress = job.progress;
   Tree<2> tree = refine_for_nearest<2>(

@@ -28,6 +28,9 @@ struct NearestRefinement {
   /// Cells stop splitting once this many times smaller than the spacing of their nearest sites
   /// or their distance to them.
   double resolution = 64;
+  /// Whether a leaf whose list is still longer than 64 gets the dominance cut too (worth it
+  /// where the leaf's test grows fast with its list; else the list is handed on uncut).
+  bool cut_long_leaves = false;
   std::size_t max_leaves = std::size_t{1} << 26;
   std::function<void(std::size_t)> progress;
 };
@@ -83,7 +86,13 @@ class NearestDescent {
     const Node<D> node = tree_.node(n);
     const Box<D> box = tree_.box(node);
     if (!splits(node, list, dmin2)) {
-      visit_(node, box, std::span<const PointId>(list));
+      if (rule_.cut_long_leaves && list.size() > long_list) {
+        scratch_.clear();
+        cut_.cut(points_, box, list, scratch_);
+        visit_(node, box, std::span<const PointId>(scratch_));
+      } else {
+        visit_(node, box, std::span<const PointId>(list));
+      }
       return;
     }
     if (tree_.leaf_count() + Dim<D>::children - 1 > rule_.max_leaves)
