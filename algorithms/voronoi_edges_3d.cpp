@@ -38,22 +38,16 @@ bool in_marked_leaf(const Tree<3>& tree, NodeId n, const Circumcentre& c,
 void shared_tetrahedra(const Tree<3>& tree, std::span<const Vec<3>> sites,
                        std::span<const PointId> shared, std::span<const std::uint64_t> marked,
                        std::vector<std::array<std::uint32_t, 4>>& found) {
-  std::vector<Vec<3>> local(shared.size());
   std::vector<std::uint32_t> order(shared.size());
-  for (std::uint32_t i = 0; i < shared.size(); ++i) {
-    local[i] = sites[index(shared[i])];
-    order[i] = i;
-  }
-  const auto t = delaunay_tetrahedralization(local, order);
+  for (std::size_t i = 0; i < shared.size(); ++i) order[i] = index(shared[i]);
+  const auto t = delaunay_tetrahedralization(sites, order);
   if (!t) return;
   const Box<3> root = tree.root_box();
-  for (const auto& v : t->tetrahedra) {
-    const Circumcentre c({local[v[0]], local[v[1]], local[v[2]], local[v[3]]});
+  for (std::array<std::uint32_t, 4> v : t->tetrahedra) {
+    const Circumcentre c({sites[v[0]], sites[v[1]], sites[v[2]], sites[v[3]]});
     if (c.in(root) && !in_marked_leaf(tree, Tree<3>::root(), c, marked)) continue;
-    std::array<std::uint32_t, 4> q{index(shared[v[0]]), index(shared[v[1]]), index(shared[v[2]]),
-                                   index(shared[v[3]])};
-    std::sort(q.begin(), q.end());
-    found.push_back(q);
+    std::sort(v.begin(), v.end());
+    found.push_back(v);
   }
 }
 

@@ -86,13 +86,9 @@ class NearestDescent {
     const Node<D> node = tree_.node(n);
     const Box<D> box = tree_.box(node);
     if (!splits(node, list, dmin2)) {
-      if (rule_.cut_long_leaves && list.size() > long_list) {
-        scratch_.clear();
-        cut_.cut(points_, box, list, scratch_);
-        visit_(node, box, std::span<const PointId>(scratch_));
-      } else {
-        visit_(node, box, std::span<const PointId>(list));
-      }
+      const bool cut_here = rule_.cut_long_leaves && list.size() > long_list;
+      if (cut_here) cut(box, list, scratch_);
+      visit_(node, box, std::span<const PointId>(cut_here ? scratch_ : list));
       return;
     }
     if (tree_.leaf_count() + Dim<D>::children - 1 > rule_.max_leaves)
@@ -100,6 +96,7 @@ class NearestDescent {
                        " leaves (raise the limit)");
     const NodeId first = tree_.split(n);
     if (rule_.progress && ++splits_ % 65536 == 0) rule_.progress(tree_.leaf_count());
+    const auto child = [&](int k) { return NodeId{index(first) + std::uint32_t(k)}; };
     Lists& theirs = lists_[node.level + 1];
     std::array<double, Dim<D>::children> their_dmin2{};
     if (list.size() > long_list) {
@@ -108,16 +105,15 @@ class NearestDescent {
       evaluator_.evaluate_children(node, list, theirs, bounds);
       for (int k = 0; k < Dim<D>::children; ++k) {
         their_dmin2[k] = bounds[k].dmin2;
-        if (theirs[k].size() <= long_list) cut(NodeId{index(first) + std::uint32_t(k)}, theirs[k]);
+        if (theirs[k].size() > long_list) continue;
+        scratch_.swap(theirs[k]);
+        cut(tree_.box(child(k)), scratch_, theirs[k]);
       }
     } else {
-      for (int k = 0; k < Dim<D>::children; ++k) {
-        theirs[k] = list;
-        their_dmin2[k] = cut(NodeId{index(first) + std::uint32_t(k)}, theirs[k]);
-      }
+      for (int k = 0; k < Dim<D>::children; ++k)
+        their_dmin2[k] = cut(tree_.box(child(k)), list, theirs[k]);
     }
-    for (int k = 0; k < Dim<D>::children; ++k)
-      visit(NodeId{index(first) + std::uint32_t(k)}, theirs[k], their_dmin2[k]);
+    for (int k = 0; k < Dim<D>::children; ++k) visit(child(k), theirs[k], their_dmin2[k]);
   }
 
   /// A cell splits while more than `limit` sites may be nearest in it and it is not yet
@@ -132,15 +128,13 @@ class NearestDescent {
     return far > spacing2<D>(points_, std::span<const PointId>(list).first(rule_.limit + 1));
   }
 
-  /// Cuts a child's list in place by dominance; returns the least squared distance from the
-  /// child's box to the sites kept (the site nearest the box is never dominated).
-  double cut(NodeId child, std::vector<PointId>& list) {
-    const Box<D> box = tree_.box(child);
-    scratch_.clear();
-    cut_.cut(points_, box, list, scratch_);
-    list.swap(scratch_);
+  /// The dominance cut of `in` over the box, into `out`; returns the least squared distance
+  /// from the box to the sites kept (the site nearest the box is never dominated).
+  double cut(const Box<D>& box, std::span<const PointId> in, std::vector<PointId>& out) {
+    out.clear();
+    cut_.cut(points_, box, in, out);
     double dmin2 = std::numeric_limits<double>::infinity();
-    for (const PointId p : list) dmin2 = std::min(dmin2, min_dist2<D>(points_[p], box));
+    for (const PointId p : out) dmin2 = std::min(dmin2, min_dist2<D>(points_[p], box));
     return dmin2;
   }
 

@@ -16,6 +16,11 @@ namespace {
 // well within 16 units of rounding of its permanent, and 32 leave room for the comparison.
 constexpr double rounding = 32 * std::numeric_limits<double>::epsilon();
 
+std::array<std::uint32_t, 4> sorted(std::array<std::uint32_t, 4> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
 /// |a_y b_z| + |a_z b_y| and its turns: what bounds the rounding of a cross product.
 Vec<3> cross_permanent(const Vec<3>& a, const Vec<3>& b) {
   return {std::abs(a.y() * b.z()) + std::abs(a.z() * b.y()),
@@ -87,15 +92,6 @@ bool Circumcentre::in(const Box<3>& box) const {
     if (side(axis, box.lo[axis]) < 0 || side(axis, box.hi[axis]) > 0) return false;
   return true;
 }
-
-namespace {
-
-std::array<std::uint32_t, 4> sorted(std::array<std::uint32_t, 4> v) {
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-}  // namespace
 
 void centred_quadruples(std::span<const Vec<3>> sites, std::span<const PointId> c,
                         const Box<3>& box, std::vector<std::array<std::uint32_t, 4>>& out) {
