@@ -97,7 +97,7 @@ CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
 
 template <int D>
 void CellEvaluator<D>::evaluate_children(const Node<D>& parent, std::span<const PointId> in,
-                                         std::array<std::vector<PointId>, Dim<D>::children>& out,
+                                         ChildLists<D>& out,
                                          std::array<CellBounds, Dim<D>::children>& bounds) {
   assert(!in.empty());
   switch (parts_) {
@@ -119,28 +119,105 @@ void CellEvaluator<D>::evaluate_children(const Node<D>& parent, std::span<const 
 template <int D>
 template <int N>
 void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> in,
-                                std::array<std::vector<PointId>, Dim<D>::children>& out,
+                                ChildLists<D>& out,
                                 std::array<CellBounds, Dim<D>::children>& bounds) {
+  constexpr int children = Dim<D>::children;
+  using PerChild = Eigen::Array<double, children, 1>;
   const int n = N > 0 ? N : parts_, m = 2 * n;
-  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
+  const std::size_t k = in.size();
   // The parent's 2N-part edges are the children's N-part edges: the same lattice positions.
   for (int i = 0; i < D; ++i) tree_.sub_edges(parent, i, m, &grid_edges_[std::size_t(i) * (m + 1)]);
-  if (columns_.rows() < k) {
-    columns_.resize(k, D + D * m + 2 * D);
-    mind_.resize(k);
+  const auto edge = [&](int i, int j) { return grid_edges_[std::size_t(i) * (m + 1) + j]; };
+  // Per candidate and axis, its squared distances to the lower and the upper half of the parent.
+  constexpr std::size_t halves = std::size_t{2} * D;
+  halves_.resize(halves * k);
+  // Each value below is computed as the scalar evaluate() computes it, up to the sign of a zero
+  // before squaring (e - p is -(p - e) exactly); sums over the axes run in axis order.
+  PerChild best = PerChild::Constant(std::numeric_limits<double>::infinity());
+  for (std::size_t r = 0; r < k; ++r) {
+    const Vec<D>& p = points_[in[r]];
+    std::array<Eigen::Array2d, D> term;
+    for (int i = 0; i < D; ++i) {
+      // p's offsets from the lower and the upper end of either half of the parent.
+      const Eigen::Array2d lower(p[i] - edge(i, 0), p[i] - edge(i, n));
+      const Eigen::Array2d upper(p[i] - edge(i, n), p[i] - edge(i, m));
+      Eigen::Map<Eigen::Array2d> half(&halves_[halves * r + std::size_t{2} * i]);
+      half = (-lower).max(0.0).max(upper).square();
+      if constexpr (N == 1) term[i] = lower.max(-upper).square();
+    }
+    if constexpr (N == 1) {
+      // The loose bound of child c is its own farthest-corner distance: children 2q and
+      // 2q + 1 differ along the first axis only.
+      for (int q = 0; q < children / 2; ++q) {
+        Eigen::Array2d sum = term[0] + term[1][q & 1];
+        if constexpr (D == 3) sum += term[2][q >> 1];
+        best.template segment<2>(2 * q) = best.template segment<2>(2 * q).min(sum);
+      }
+    }
   }
+  PerChild dmax2;
+  if constexpr (N == 1) {
+    dmax2 = best;
+  } else {
+    grid_bounds(in, n);
+    for (int c = 0; c < children; ++c) {
+      // Child c's sub-boxes are the block of the 2N grid on its side of each axis.
+      double b = 0;
+      const int o0 = (c & 1) * n, o1 = (c >> 1 & 1) * n, o2 = D == 3 ? (c >> 2 & 1) * n : 0;
+      for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
+        for (int j1 = 0; j1 < n; ++j1)
+          for (int j0 = 0; j0 < n; ++j0)
+            b = std::max(b, grid_best_[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
+      dmax2[c] = b;
+    }
+  }
+  PerChild limit;
+  std::array<PointId*, children> kept;
+  PointId* const lists = out.prepare(k);
+  for (int c = 0; c < children; ++c) {
+    limit[c] = rounded_bound(dmax2[c]);
+    kept[c] = lists + c * k;
+  }
+  // Every candidate against all children at once: children 2q and 2q + 1 differ only along
+  // the first axis, so their distances are one pair of the first axis's halves plus the rest.
+  PerChild dmin2 = PerChild::Constant(std::numeric_limits<double>::infinity());
+  std::array<std::size_t, children> count{};
+  for (std::size_t r = 0; r < k; ++r) {
+    const double* h = &halves_[halves * r];
+    const Eigen::Array2d first = Eigen::Map<const Eigen::Array2d>(h);
+    PerChild mind2;
+    for (int q = 0; q < children / 2; ++q) {
+      if constexpr (D == 2)
+        mind2.template segment<2>(2 * q) = first + h[2 + q];
+      else
+        mind2.template segment<2>(2 * q) = first + h[2 + (q & 1)] + h[4 + (q >> 1)];
+    }
+    dmin2 = dmin2.min(mind2);
+    // Branch-free: whether a candidate stays is close to a coin toss near a boundary.
+    const PointId id = in[r];
+    for (int c = 0; c < children; ++c) {
+      kept[c][count[c]] = id;
+      count[c] += mind2[c] <= limit[c];
+    }
+  }
+  out.size_ = count;
+  for (int c = 0; c < children; ++c) bounds[c] = {dmin2[c], dmax2[c]};
+}
+
+template <int D>
+void CellEvaluator<D>::grid_bounds(std::span<const PointId> in, int n) {
+  const int m = 2 * n;
+  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
+  if (columns_.rows() < k) columns_.resize(k, D + D * m);
   // One column per quantity, one row per candidate: every step below is a loop over the
-  // candidates that vectorises. Each value is computed as the scalar evaluate() computes it.
+  // candidates that vectorises.
   auto coord = [&](int i) { return columns_.col(i).head(k); };
   auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
-  auto half = [&](int i, int side) { return columns_.col(D + D * m + 2 * i + side).head(k); };
   for (Eigen::Index c = 0; c < k; ++c)
     for (int i = 0; i < D; ++i) columns_(c, i) = points_[in[c]][i];
   for (int i = 0; i < D; ++i) {
     const double* e = &grid_edges_[std::size_t(i) * (m + 1)];
     const auto p = coord(i);
-    half(i, 0) = (e[0] - p).max(0.0).max(p - e[n]).square();
-    half(i, 1) = (e[n] - p).max(0.0).max(p - e[m]).square();
     for (int j = 0; j < m; ++j) term(i, j) = (p - e[j]).max(e[j + 1] - p).square();
   }
   double* best = grid_best_.data();
@@ -152,30 +229,6 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
       for (int j1 = 0; j1 < m; ++j1)
         for (int j0 = 0; j0 < m; ++j0)
           best[j0 + m * (j1 + m * j2)] = (term(0, j0) + term(1, j1) + term(2, j2)).minCoeff();
-  }
-  for (int c = 0; c < Dim<D>::children; ++c) {
-    // Child c's sub-boxes are the block of the 2N grid on its side of each axis.
-    double dmax2 = 0;
-    const int o0 = (c & 1) * n, o1 = (c >> 1 & 1) * n, o2 = D == 3 ? (c >> 2 & 1) * n : 0;
-    for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
-      for (int j1 = 0; j1 < n; ++j1)
-        for (int j0 = 0; j0 < n; ++j0)
-          dmax2 = std::max(dmax2, best[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
-    auto mind = mind_.head(k);
-    if constexpr (D == 2)
-      mind = half(0, c & 1) + half(1, c >> 1 & 1);
-    else
-      mind = half(0, c & 1) + half(1, c >> 1 & 1) + half(2, c >> 2 & 1);
-    // Branch-free filter: whether a candidate stays is close to a coin toss near a boundary.
-    std::vector<PointId>& kept = out[c];
-    kept.resize(in.size());
-    std::size_t count = 0;
-    for (Eigen::Index r = 0; r < k; ++r) {
-      kept[count] = in[r];
-      count += within_bound(mind[r], dmax2);
-    }
-    kept.resize(count);
-    bounds[c] = {mind.minCoeff(), dmax2};
   }
 }
 

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -18,13 +20,46 @@ namespace cdf {
 /// within the computed bound, the rounding of both included (each is within a few units of
 /// rounding of its exact value), so that no point that can be nearest in the cell is lost to a
 /// last-bit difference (points equidistant from a corner, as co-circular sites are).
+inline double rounded_bound(double dmax2) {
+  return dmax2 * (1 + 8 * std::numeric_limits<double>::epsilon());
+}
 inline bool within_bound(double mind2, double dmax2) {
-  return mind2 <= dmax2 * (1 + 8 * std::numeric_limits<double>::epsilon());
+  return mind2 <= rounded_bound(dmax2);
 }
 
 struct CellBounds {
   double dmin2;  ///< exact min over x in the cell and p of |x - p|^2
   double dmax2;  ///< upper bound of max over x in the cell of the nearest squared distance
+};
+
+template <int D>
+class CellEvaluator;
+
+/// The candidates of a node's 2^D children, written into one buffer reused from split to split
+/// (grown, never cleared: filling it costs nothing before it is written).
+template <int D>
+class ChildLists {
+ public:
+  std::span<const PointId> operator[](int child) const {
+    return {ids_.get() + std::size_t(child) * stride_, size_[child]};
+  }
+
+ private:
+  friend class CellEvaluator<D>;
+  /// Room for `per_child` candidates in each child; returns child 0's first slot.
+  PointId* prepare(std::size_t per_child) {
+    const std::size_t need = per_child * Dim<D>::children;
+    if (need > capacity_) {
+      capacity_ = std::max(need, 2 * capacity_);
+      ids_ = std::make_unique_for_overwrite<PointId[]>(capacity_);
+    }
+    stride_ = per_child;
+    return ids_.get();
+  }
+
+  std::unique_ptr<PointId[]> ids_;
+  std::size_t capacity_ = 0, stride_ = 0;
+  std::array<std::size_t, Dim<D>::children> size_{};
 };
 
 /// Evaluates cells with reusable scratch space, so evaluating allocates nothing once warm.
@@ -55,10 +90,9 @@ class CellEvaluator {
   /// Evaluates the 2^D children of `parent` at once, as evaluate() would one by one, bit for bit:
   /// their sub-boxes tile the parent split into 2N parts per axis, so each candidate is read once.
   /// @param in   the parent's candidates, ascending
-  /// @param out  out[k] receives child k's candidates (cleared first)
+  /// @param out  out[k] receives child k's candidates (replacing what it held)
   /// @pre !in.empty()
-  void evaluate_children(const Node<D>& parent, std::span<const PointId> in,
-                         std::array<std::vector<PointId>, Dim<D>::children>& out,
+  void evaluate_children(const Node<D>& parent, std::span<const PointId> in, ChildLists<D>& out,
                          std::array<CellBounds, Dim<D>::children>& bounds);
 
   int subsamples() const { return parts_; }
@@ -69,9 +103,11 @@ class CellEvaluator {
   CellBounds bound(std::span<const PointId> in);
   /// evaluate_children for N parts per axis (0: parts_).
   template <int N>
-  void children(const Node<D>& parent, std::span<const PointId> in,
-                std::array<std::vector<PointId>, Dim<D>::children>& out,
+  void children(const Node<D>& parent, std::span<const PointId> in, ChildLists<D>& out,
                 std::array<CellBounds, Dim<D>::children>& bounds);
+  /// grid_best_ over `in` for the parent's grid of 2n parts per axis, whose edges are in
+  /// grid_edges_.
+  void grid_bounds(std::span<const PointId> in, int n);
 
   const PointSet<D>& points_;
   const Tree<D>& tree_;
@@ -82,8 +118,8 @@ class CellEvaluator {
   std::vector<double> terms_;      ///< D rows of parts_ per-axis farthest-end distances
   std::vector<double> grid_best_;  ///< best_ and edges_ of the parent's 2N-part grid
   std::vector<double> grid_edges_;
-  Eigen::ArrayXXd columns_;  ///< per candidate: coordinates, per-axis terms, half distances
-  Eigen::ArrayXd mind_;      ///< per candidate: mind2 to the child being filtered
+  std::vector<double> halves_;  ///< per candidate and axis: mind2 to the lower and upper half
+  Eigen::ArrayXXd columns_;     ///< per candidate: coordinates and per-axis terms of the grid
 };
 
 extern template class CellEvaluator<2>;

@@ -10,21 +10,13 @@ template <int D>
 Field<D>::Field(const PointSet<D>& points, Tree<D> tree, int subsamples)
     : points_(&points), tree_(std::move(tree)), subsamples_(subsamples) {
   assert(subsamples >= 1 && subsamples <= CellEvaluator<D>::max_subsamples);
-  const std::size_t n = tree_.size();
-  dmin2_.assign(n, std::numeric_limits<double>::quiet_NaN());
-  dmax2_.assign(n, std::numeric_limits<double>::quiet_NaN());
-  begin_.assign(n, 0);
-  count_.assign(n, 0);
+  nodes_.resize(tree_.size());
 }
 
 template <int D>
 NodeId Field<D>::split(NodeId leaf) {
   const NodeId first = tree_.split(leaf);
-  const std::size_t n = tree_.size();
-  dmin2_.resize(n, std::numeric_limits<double>::quiet_NaN());
-  dmax2_.resize(n, std::numeric_limits<double>::quiet_NaN());
-  begin_.resize(n, 0);
-  count_.resize(n, 0);
+  nodes_.resize(tree_.size());
   return first;
 }
 
@@ -32,11 +24,8 @@ template <int D>
 void Field<D>::assign(NodeId leaf, CellBounds bounds, std::span<const PointId> candidates) {
   assert(tree_.is_leaf(leaf));
   assert(pool_.size() + candidates.size() <= UINT32_MAX);
-  const std::uint32_t n = index(leaf);
-  dmin2_[n] = bounds.dmin2;
-  dmax2_[n] = bounds.dmax2;
-  begin_[n] = static_cast<std::uint32_t>(pool_.size());
-  count_[n] = static_cast<std::uint32_t>(candidates.size());
+  nodes_[index(leaf)] = {bounds.dmin2, bounds.dmax2, static_cast<std::uint32_t>(pool_.size()),
+                         static_cast<std::uint32_t>(candidates.size())};
   pool_.insert(pool_.end(), candidates.begin(), candidates.end());
 }
 
@@ -48,29 +37,23 @@ void Field<D>::finish() {
     if (nd.is_leaf()) continue;
     double lo = std::numeric_limits<double>::infinity(), hi = 0;
     for (int k = 0; k < Dim<D>::children; ++k) {
-      lo = std::min(lo, dmin2_[nd.first_child + k]);
-      hi = std::max(hi, dmax2_[nd.first_child + k]);
+      lo = std::min(lo, nodes_[nd.first_child + k].dmin2);
+      hi = std::max(hi, nodes_[nd.first_child + k].dmax2);
     }
-    dmin2_[n] = lo;
-    dmax2_[n] = hi;
-    count_[n] = 0;
+    nodes_[n] = {lo, hi, 0, 0};
   }
 }
 
 template <int D>
 void Field<D>::reserve(std::size_t nodes, std::size_t candidates) {
   tree_.reserve(nodes);
-  dmin2_.reserve(nodes);
-  dmax2_.reserve(nodes);
-  begin_.reserve(nodes);
-  count_.reserve(nodes);
+  nodes_.reserve(nodes);
   pool_.reserve(candidates);
 }
 
 template <int D>
 std::size_t Field<D>::bytes() const {
-  const std::size_t per_node = sizeof(Node<D>) + 2 * sizeof(double) + 2 * sizeof(std::uint32_t);
-  return tree_.size() * per_node + pool_.size() * sizeof(PointId);
+  return tree_.bytes() + nodes_.size() * sizeof(NodeField) + pool_.size() * sizeof(PointId);
 }
 
 template class Field<2>;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -30,11 +31,12 @@ class Field {
   const Tree<D>& tree() const { return tree_; }
   int subsamples() const { return subsamples_; }
 
-  double dmin2(NodeId n) const { return dmin2_[index(n)]; }
-  double dmax2(NodeId n) const { return dmax2_[index(n)]; }
+  double dmin2(NodeId n) const { return nodes_[index(n)].dmin2; }
+  double dmax2(NodeId n) const { return nodes_[index(n)].dmax2; }
   /// A leaf's candidates, ascending point indices; empty for an internal node.
   std::span<const PointId> candidates(NodeId n) const {
-    return {pool_.data() + begin_[index(n)], count_[index(n)]};
+    const NodeField& f = nodes_[index(n)];
+    return {pool_.data() + f.begin, f.count};
   }
   /// Candidates stored over all leaves.
   std::size_t candidate_count() const { return pool_.size(); }
@@ -57,10 +59,13 @@ class Field {
   const PointSet<D>* points_;
   Tree<D> tree_;
   int subsamples_;
-  BulkVector<double> dmin2_;
-  BulkVector<double> dmax2_;
-  BulkVector<std::uint32_t> begin_;
-  BulkVector<std::uint32_t> count_;
+  /// One record per tree node, so that a split grows one array.
+  struct NodeField {
+    double dmin2 = std::numeric_limits<double>::quiet_NaN();  ///< NaN until assigned
+    double dmax2 = std::numeric_limits<double>::quiet_NaN();
+    std::uint32_t begin = 0, count = 0;  ///< the leaf's range in pool_
+  };
+  BulkVector<NodeField> nodes_;
   BulkVector<PointId> pool_;
 };
 

@@ -71,6 +71,7 @@ class NearestDescent {
         rule_(rule),
         visit_(visit),
         evaluator_(points, tree, 1),
+        loose_(Tree<D>::max_depth + 1),
         lists_(Tree<D>::max_depth + 1) {}
 
   void run() {
@@ -82,13 +83,13 @@ class NearestDescent {
  private:
   /// `list` holds every site nearest somewhere in the node's closed box; `dmin2` is the least
   /// squared distance from the box to them.
-  void visit(NodeId n, const std::vector<PointId>& list, double dmin2) {
+  void visit(NodeId n, std::span<const PointId> list, double dmin2) {
     const Node<D> node = tree_.node(n);
     const Box<D> box = tree_.box(node);
     if (!splits(node, list, dmin2)) {
       const bool cut_here = rule_.cut_long_leaves && list.size() > long_list;
       if (cut_here) cut(box, list, scratch_);
-      visit_(node, box, std::span<const PointId>(cut_here ? scratch_ : list));
+      visit_(node, box, cut_here ? std::span<const PointId>(scratch_) : list);
       return;
     }
     if (tree_.leaf_count() + Dim<D>::children - 1 > rule_.max_leaves)
@@ -98,34 +99,39 @@ class NearestDescent {
     if (rule_.progress && ++splits_ % 65536 == 0) rule_.progress(tree_.leaf_count());
     const auto child = [&](int k) { return NodeId{index(first) + std::uint32_t(k)}; };
     Lists& theirs = lists_[node.level + 1];
+    std::array<std::span<const PointId>, Dim<D>::children> their_list;
     std::array<double, Dim<D>::children> their_dmin2{};
     if (list.size() > long_list) {
       // The loose bound's filter, all children in one pass (the core's field evaluation).
+      ChildLists<D>& loose = loose_[node.level + 1];
       std::array<CellBounds, Dim<D>::children> bounds;
-      evaluator_.evaluate_children(node, list, theirs, bounds);
+      evaluator_.evaluate_children(node, list, loose, bounds);
       for (int k = 0; k < Dim<D>::children; ++k) {
         their_dmin2[k] = bounds[k].dmin2;
-        if (theirs[k].size() > long_list) continue;
-        scratch_.swap(theirs[k]);
-        cut(tree_.box(child(k)), scratch_, theirs[k]);
+        their_list[k] = loose[k];
+        if (loose[k].size() > long_list) continue;
+        cut(tree_.box(child(k)), loose[k], theirs[k]);
+        their_list[k] = theirs[k];
       }
     } else {
-      for (int k = 0; k < Dim<D>::children; ++k)
+      for (int k = 0; k < Dim<D>::children; ++k) {
         their_dmin2[k] = cut(tree_.box(child(k)), list, theirs[k]);
+        their_list[k] = theirs[k];
+      }
     }
-    for (int k = 0; k < Dim<D>::children; ++k) visit(child(k), theirs[k], their_dmin2[k]);
+    for (int k = 0; k < Dim<D>::children; ++k) visit(child(k), their_list[k], their_dmin2[k]);
   }
 
   /// A cell splits while more than `limit` sites may be nearest in it and it is not yet
   /// `resolution` times smaller than their spacing or its distance to them.
-  bool splits(const Node<D>& node, const std::vector<PointId>& list, double dmin2) const {
+  bool splits(const Node<D>& node, std::span<const PointId> list, double dmin2) const {
     if (list.size() <= rule_.limit || node.level == Tree<D>::max_depth) return false;
     const double side = tree_.side(node.level);
     const double far = side * side * (rule_.resolution * rule_.resolution);
     if (far < dmin2) return false;
     if (list.size() > long_list) return true;
     // A cut list comes nearest first: its first limit + 1 sites are those a split must part.
-    return far > spacing2<D>(points_, std::span<const PointId>(list).first(rule_.limit + 1));
+    return far > spacing2<D>(points_, list.first(rule_.limit + 1));
   }
 
   /// The dominance cut of `in` over the box, into `out`; returns the least squared distance
@@ -147,7 +153,8 @@ class NearestDescent {
   const NearestRefinement& rule_;
   Visit& visit_;
   CellEvaluator<D> evaluator_;
-  std::vector<Lists> lists_;
+  std::vector<ChildLists<D>> loose_;  ///< per level: the children's lists by the loose bound
+  std::vector<Lists> lists_;          ///< per level: the children's lists after the cut
   std::vector<PointId> scratch_;
   Undominated<D> cut_;
   std::size_t splits_ = 0;

@@ -42,8 +42,6 @@ namespace detail {
 template <int D, class Predicate>
 class RootDown {
  public:
-  using Lists = std::array<std::vector<PointId>, Dim<D>::children>;
-
   RootDown(Field<D>& field, const RefineOptions& options, Predicate& split)
       : field_(field),
         options_(options),
@@ -60,7 +58,7 @@ class RootDown {
 
  private:
   /// lists_[level] holds the candidates of the children being visited at that level.
-  void visit(NodeId n, CellBounds bounds, const std::vector<PointId>& mine) {
+  void visit(NodeId n, CellBounds bounds, std::span<const PointId> mine) {
     const Node<D> node = field_.tree().node(n);
     const bool refine = node.level < max_depth_ &&
                         field_.tree().side(node.level) > options_.min_leaf &&
@@ -78,7 +76,7 @@ class RootDown {
                        " leaves (raise the limit or the minimum leaf size)");
     const NodeId first = field_.split(n);
     if (options_.progress && ++splits_ % 65536 == 0) options_.progress(field_.tree().leaf_count());
-    Lists& theirs = lists_[node.level + 1];
+    ChildLists<D>& theirs = lists_[node.level + 1];
     std::array<CellBounds, Dim<D>::children> child_bounds;
     evaluator_.evaluate_children(node, mine, theirs, child_bounds);
     for (int k = 0; k < Dim<D>::children; ++k)
@@ -89,7 +87,7 @@ class RootDown {
   const RefineOptions& options_;
   Predicate& split_;
   CellEvaluator<D> evaluator_;
-  std::vector<Lists> lists_;
+  std::vector<ChildLists<D>> lists_;
   int max_depth_;
   std::size_t splits_ = 0;
 };

@@ -92,7 +92,7 @@ TYPED_TEST(FieldTest, TwentyThousandPoints) {
 TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
   constexpr int D = TypeParam::value;
   for (const auto& [name, pts] : inputs<D>())
-    for (int subsamples : {1, 2}) {
+    for (int subsamples : {1, 2, 3, 5}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       for (const Field<D>& down : {voronoi_field(pts, D == 2 ? 0.02 : 0.1, subsamples),
                                    level_field(pts, D == 2 ? 0.02 : 0.1, subsamples)}) {
