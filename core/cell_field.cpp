@@ -130,7 +130,7 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
   const auto edge = [&](int i, int j) { return grid_edges_[std::size_t(i) * (m + 1) + j]; };
   // Per candidate and axis, its squared distances to the lower and the upper half of the parent.
   constexpr std::size_t halves = std::size_t{2} * D;
-  halves_.resize(halves * k);
+  if (halves_.size() < halves * k) halves_.resize(halves * k);  // grown only: no zero-filling
   // Each value below is computed as the scalar evaluate() computes it, up to the sign of a zero
   // before squaring (e - p is -(p - e) exactly); sums over the axes run in axis order.
   PerChild best = PerChild::Constant(std::numeric_limits<double>::infinity());
@@ -172,16 +172,16 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
     }
   }
   PerChild limit;
-  std::array<PointId*, children> kept;
+  // Child c's list starts at c * k in one buffer; end[c] is one past its last candidate.
   PointId* const lists = out.prepare(k);
+  std::array<std::size_t, children> end;
   for (int c = 0; c < children; ++c) {
     limit[c] = rounded_bound(dmax2[c]);
-    kept[c] = lists + c * k;
+    end[c] = c * k;
   }
   // Every candidate against all children at once: children 2q and 2q + 1 differ only along
   // the first axis, so their distances are one pair of the first axis's halves plus the rest.
   PerChild dmin2 = PerChild::Constant(std::numeric_limits<double>::infinity());
-  std::array<std::size_t, children> count{};
   for (std::size_t r = 0; r < k; ++r) {
     const double* h = &halves_[halves * r];
     const Eigen::Array2d first = Eigen::Map<const Eigen::Array2d>(h);
@@ -196,12 +196,14 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
     // Branch-free: whether a candidate stays is close to a coin toss near a boundary.
     const PointId id = in[r];
     for (int c = 0; c < children; ++c) {
-      kept[c][count[c]] = id;
-      count[c] += mind2[c] <= limit[c];
+      lists[end[c]] = id;
+      end[c] += mind2[c] <= limit[c];
     }
   }
-  out.size_ = count;
-  for (int c = 0; c < children; ++c) bounds[c] = {dmin2[c], dmax2[c]};
+  for (int c = 0; c < children; ++c) {
+    out.size_[c] = end[c] - c * k;
+    bounds[c] = {dmin2[c], dmax2[c]};
+  }
 }
 
 template <int D>
