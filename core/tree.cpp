@@ -26,12 +26,14 @@ NodeId Tree<D>::split(NodeId n) {
   const auto first = static_cast<std::uint32_t>(nodes_.size());
   const Node<D> parent = node(n);
   const auto half = static_cast<std::uint32_t>(cells(parent.level + 1));
+  std::array<Node<D>, Dim<D>::children> children;
   for (int k = 0; k < Dim<D>::children; ++k) {
-    Node<D> c{parent.anchor, 0, static_cast<std::uint8_t>(parent.level + 1)};
+    Node<D>& c = children[k];
+    c = {parent.anchor, 0, static_cast<std::uint8_t>(parent.level + 1)};
     for (int i = 0; i < D; ++i)
       if (k >> i & 1) c.anchor[i] += half;
-    nodes_.push_back(c);
   }
+  nodes_.insert(nodes_.end(), children.begin(), children.end());  // one capacity check
   nodes_[index(n)].first_child = first;
   leaf_count_ += Dim<D>::children - 1;
   return NodeId{first};
