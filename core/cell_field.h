@@ -16,13 +16,16 @@
 
 namespace cdf {
 
-/// Whether a point at computed squared distance `mind2` from a cell is one of its candidates:
-/// within the computed bound, the rounding of both included (each is within a few units of
-/// rounding of its exact value), so that no point that can be nearest in the cell is lost to a
-/// last-bit difference (points equidistant from a corner, as co-circular sites are).
+/// dmax2 grown by the rounding of a computed squared distance and of the bound itself (each is
+/// within a few units of rounding of its exact value).
 inline double rounded_bound(double dmax2) {
   return dmax2 * (1 + 8 * std::numeric_limits<double>::epsilon());
 }
+
+/// Whether a point at computed squared distance `mind2` from a cell is one of its candidates:
+/// within the computed bound, the rounding of both included, so that no point that can be
+/// nearest in the cell is lost to a last-bit difference (points equidistant from a corner, as
+/// co-circular sites are).
 inline bool within_bound(double mind2, double dmax2) {
   return mind2 <= rounded_bound(dmax2);
 }
@@ -88,7 +91,8 @@ class CellEvaluator {
   CellBounds evaluate(const Node<D>& cell, std::span<const PointId> in, std::vector<PointId>& out);
 
   /// Evaluates the 2^D children of `parent` at once, as evaluate() would one by one, bit for bit:
-  /// their sub-boxes tile the parent split into 2N parts per axis, so each candidate is read once.
+  /// their sub-boxes tile the parent split into 2N parts per axis, so two passes over the
+  /// parent's list (the children's bounds, then every candidate against every child) do it.
   /// @param in   the parent's candidates, ascending
   /// @param out  out[k] receives child k's candidates (replacing what it held)
   /// @pre !in.empty()
