@@ -16,6 +16,7 @@ CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, 
   edges_.resize(std::size_t(D) * (parts_ + 1));
   terms_.resize(std::size_t(D) * parts_);
   grid_best_.resize(boxes << D);
+  order_.resize(boxes);
   grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
 }
 
@@ -134,6 +135,9 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
   // Each value below is computed as the scalar evaluate() computes it, up to the sign of a zero
   // before squaring (e - p is -(p - e) exactly); sums over the axes run in axis order.
   PerChild best = PerChild::Constant(std::numeric_limits<double>::infinity());
+  // From three parts per axis on, most sub-boxes need not be computed (see pruned_bounds); that
+  // needs each child's loose bound and its minimiser, which cost more than they save below.
+  const bool pruned = N != 1 && n >= 3;
   for (std::size_t r = 0; r < k; ++r) {
     const Vec<D>& p = points_[in[r]];
     std::array<Eigen::Array2d, D> term;
@@ -143,21 +147,26 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
       const Eigen::Array2d upper(p[i] - edge(i, n), p[i] - edge(i, m));
       Eigen::Map<Eigen::Array2d> half(&halves_[halves * r + std::size_t{2} * i]);
       half = (-lower).max(0.0).max(upper).square();
-      if constexpr (N == 1) term[i] = lower.max(-upper).square();
+      if (N == 1 || pruned) term[i] = lower.max(-upper).square();
     }
-    if constexpr (N == 1) {
-      // The loose bound of child c is its own farthest-corner distance: children 2q and
-      // 2q + 1 differ along the first axis only.
-      for (int q = 0; q < children / 2; ++q) {
-        Eigen::Array2d sum = term[0] + term[1][q & 1];
-        if constexpr (D == 3) sum += term[2][q >> 1];
-        best.template segment<2>(2 * q) = best.template segment<2>(2 * q).min(sum);
-      }
+    if (N != 1 && !pruned) continue;
+    // The loose bound of child c is its own farthest-corner distance: children 2q and
+    // 2q + 1 differ along the first axis only.
+    for (int q = 0; q < children / 2; ++q) {
+      Eigen::Array2d sum = term[0] + term[1][q & 1];
+      if constexpr (D == 3) sum += term[2][q >> 1];
+      if (pruned)
+        for (int l = 0; l < 2; ++l)
+          if (sum[l] < best[2 * q + l]) seeds_[2 * q + l] = in[r];
+      best.template segment<2>(2 * q) = best.template segment<2>(2 * q).min(sum);
     }
   }
   PerChild dmax2;
   if constexpr (N == 1) {
     dmax2 = best;
+  } else if (pruned) {
+    const std::array<double, children> bounds = pruned_bounds(in, n);
+    for (int c = 0; c < children; ++c) dmax2[c] = bounds[c];
   } else {
     grid_bounds(in, n);
     for (int c = 0; c < children; ++c) {
@@ -207,21 +216,28 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
 }
 
 template <int D>
-void CellEvaluator<D>::grid_bounds(std::span<const PointId> in, int n) {
+void CellEvaluator<D>::grid_terms(std::span<const PointId> in, int n) {
   const int m = 2 * n;
   const Eigen::Index k = static_cast<Eigen::Index>(in.size());
   if (columns_.rows() < k) columns_.resize(k, D + D * m);
   // One column per quantity, one row per candidate: every step below is a loop over the
   // candidates that vectorises.
-  auto coord = [&](int i) { return columns_.col(i).head(k); };
-  auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
   for (Eigen::Index c = 0; c < k; ++c)
     for (int i = 0; i < D; ++i) columns_(c, i) = points_[in[c]][i];
   for (int i = 0; i < D; ++i) {
     const double* e = &grid_edges_[std::size_t(i) * (m + 1)];
-    const auto p = coord(i);
-    for (int j = 0; j < m; ++j) term(i, j) = (p - e[j]).max(e[j + 1] - p).square();
+    const auto p = columns_.col(i).head(k);
+    for (int j = 0; j < m; ++j)
+      columns_.col(D + i * m + j).head(k) = (p - e[j]).max(e[j + 1] - p).square();
   }
+}
+
+template <int D>
+void CellEvaluator<D>::grid_bounds(std::span<const PointId> in, int n) {
+  const int m = 2 * n;
+  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
+  grid_terms(in, n);
+  auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
   double* best = grid_best_.data();
   if constexpr (D == 2) {
     for (int j1 = 0; j1 < m; ++j1)
@@ -232,6 +248,58 @@ void CellEvaluator<D>::grid_bounds(std::span<const PointId> in, int n) {
         for (int j0 = 0; j0 < m; ++j0)
           best[j0 + m * (j1 + m * j2)] = (term(0, j0) + term(1, j1) + term(2, j2)).minCoeff();
   }
+}
+
+template <int D>
+std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<const PointId> in,
+                                                                     int n) {
+  const int m = 2 * n;
+  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
+  grid_terms(in, n);
+  auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
+  // A child's bound is the largest of its sub-boxes' bounds, each a minimum over the candidates.
+  // Any one candidate's farthest-corner distance bounds a sub-box's from above, so the child's
+  // seed (its loose bound's minimiser) gives every sub-box an upper bound; sub-boxes are
+  // computed exactly from the largest upper bound down, and once the largest exact value so far
+  // reaches the next upper bound, no remaining sub-box can raise the maximum.
+  const int boxes = D == 2 ? n * n : n * n * n;
+  std::array<double, Dim<D>::children> dmax2;
+  std::array<std::array<double, max_subsamples>, D> seed;
+  for (int c = 0; c < Dim<D>::children; ++c) {
+    std::array<int, D> offset;
+    for (int i = 0; i < D; ++i) {
+      offset[i] = (c >> i & 1) * n;
+      const double* e = &grid_edges_[std::size_t(i) * (m + 1) + offset[i]];
+      for (int j = 0; j < n; ++j)
+        seed[i][j] = axis_max_dist2(points_[seeds_[c]][i], e[j], e[j + 1]);
+    }
+    int box = 0;
+    for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2) {
+      for (int j1 = 0; j1 < n; ++j1) {
+        for (int j0 = 0; j0 < n; ++j0, ++box) {
+          // Summed in axis order, as the exact pass sums the seed's own row.
+          double upper = seed[0][j0] + seed[1][j1];
+          if constexpr (D == 3) upper += seed[2][j2];
+          best_[box] = upper;
+          order_[box] = box;
+        }
+      }
+    }
+    std::sort(order_.begin(), order_.begin() + boxes,
+              [&](int x, int y) { return best_[x] > best_[y]; });
+    double largest = 0;
+    for (int t = 0; t < boxes && best_[order_[t]] > largest; ++t) {
+      const int j0 = offset[0] + order_[t] % n, j1 = offset[1] + order_[t] / n % n;
+      double exact;
+      if constexpr (D == 2)
+        exact = (term(0, j0) + term(1, j1)).minCoeff();
+      else
+        exact = (term(0, j0) + term(1, j1) + term(2, offset[2] + order_[t] / (n * n))).minCoeff();
+      largest = std::max(largest, exact);
+    }
+    dmax2[c] = largest;
+  }
+  return dmax2;
 }
 
 template class CellEvaluator<2>;

@@ -112,6 +112,11 @@ class CellEvaluator {
   /// grid_best_ over `in` for the parent's grid of 2n parts per axis, whose edges are in
   /// grid_edges_.
   void grid_bounds(std::span<const PointId> in, int n);
+  /// The children's dmax2 for n parts per axis, skipping the sub-boxes that cannot raise a
+  /// child's maximum (upper bounds from each child's loose-bound minimiser, seeds_).
+  std::array<double, Dim<D>::children> pruned_bounds(std::span<const PointId> in, int n);
+  /// The columns of the candidates' coordinates and per-axis terms over grid_edges_.
+  void grid_terms(std::span<const PointId> in, int n);
 
   const PointSet<D>& points_;
   const Tree<D>& tree_;
@@ -122,6 +127,8 @@ class CellEvaluator {
   std::vector<double> terms_;      ///< D rows of parts_ per-axis farthest-end distances
   std::vector<double> grid_best_;  ///< best_ and edges_ of the parent's 2N-part grid
   std::vector<double> grid_edges_;
+  std::vector<int> order_;                       ///< sub-boxes by decreasing upper bound
+  std::array<PointId, Dim<D>::children> seeds_;  ///< per child: its loose bound's minimiser
   std::vector<double> halves_;  ///< per candidate and axis: mind2 to the lower and upper half
   Eigen::ArrayXXd columns_;     ///< per candidate: coordinates and per-axis terms of the grid
 };
