@@ -164,21 +164,9 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
   PerChild dmax2;
   if constexpr (N == 1) {
     dmax2 = best;
-  } else if (pruned) {
-    const std::array<double, children> bounds = pruned_bounds(in, n);
-    for (int c = 0; c < children; ++c) dmax2[c] = bounds[c];
   } else {
-    grid_bounds(in, n);
-    for (int c = 0; c < children; ++c) {
-      // Child c's sub-boxes are the block of the 2N grid on its side of each axis.
-      double b = 0;
-      const int o0 = (c & 1) * n, o1 = (c >> 1 & 1) * n, o2 = D == 3 ? (c >> 2 & 1) * n : 0;
-      for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
-        for (int j1 = 0; j1 < n; ++j1)
-          for (int j0 = 0; j0 < n; ++j0)
-            b = std::max(b, grid_best_[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
-      dmax2[c] = b;
-    }
+    const std::array<double, children> bounds = pruned ? pruned_bounds(in, n) : grid_bounds(in, n);
+    for (int c = 0; c < children; ++c) dmax2[c] = bounds[c];
   }
   PerChild limit;
   // Child c's list starts at c * k in one buffer; end[c] is one past its last candidate.
@@ -233,7 +221,8 @@ void CellEvaluator<D>::grid_terms(std::span<const PointId> in, int n) {
 }
 
 template <int D>
-void CellEvaluator<D>::grid_bounds(std::span<const PointId> in, int n) {
+std::array<double, Dim<D>::children> CellEvaluator<D>::grid_bounds(std::span<const PointId> in,
+                                                                   int n) {
   const int m = 2 * n;
   const Eigen::Index k = static_cast<Eigen::Index>(in.size());
   grid_terms(in, n);
@@ -248,6 +237,18 @@ void CellEvaluator<D>::grid_bounds(std::span<const PointId> in, int n) {
         for (int j0 = 0; j0 < m; ++j0)
           best[j0 + m * (j1 + m * j2)] = (term(0, j0) + term(1, j1) + term(2, j2)).minCoeff();
   }
+  std::array<double, Dim<D>::children> dmax2;
+  for (int c = 0; c < Dim<D>::children; ++c) {
+    // Child c's sub-boxes are the block of the 2N grid on its side of each axis.
+    double b = 0;
+    const int o0 = (c & 1) * n, o1 = (c >> 1 & 1) * n, o2 = D == 3 ? (c >> 2 & 1) * n : 0;
+    for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
+      for (int j1 = 0; j1 < n; ++j1)
+        for (int j0 = 0; j0 < n; ++j0)
+          b = std::max(b, best[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
+    dmax2[c] = b;
+  }
+  return dmax2;
 }
 
 template <int D>

@@ -109,9 +109,9 @@ class CellEvaluator {
   template <int N>
   void children(const Node<D>& parent, std::span<const PointId> in, ChildLists<D>& out,
                 std::array<CellBounds, Dim<D>::children>& bounds);
-  /// grid_best_ over `in` for the parent's grid of 2n parts per axis, whose edges are in
-  /// grid_edges_.
-  void grid_bounds(std::span<const PointId> in, int n);
+  /// The children's dmax2 for n parts per axis, from every sub-box of the parent's grid of 2n
+  /// parts per axis (edges in grid_edges_, bounds in grid_best_).
+  std::array<double, Dim<D>::children> grid_bounds(std::span<const PointId> in, int n);
   /// The children's dmax2 for n parts per axis, skipping the sub-boxes that cannot raise a
   /// child's maximum (upper bounds from each child's loose-bound minimiser, seeds_).
   std::array<double, Dim<D>::children> pruned_bounds(std::span<const PointId> in, int n);
