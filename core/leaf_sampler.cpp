@@ -4,6 +4,34 @@
 #include <limits>
 
 namespace cdf {
+namespace {
+
+/// Calls visit(k, sum) for every point k of an n^D grid, axis 0 fastest, where sum adds
+/// axis[i][digit i of k] over the axes in axis order.
+template <int D, class Visit>
+void for_each_grid_sum(const std::array<std::vector<double>, D>& axis, int n, Visit&& visit) {
+  std::array<int, D> at{};
+  std::array<double, D> held{};  // axis[i][at[i]] for the outer axes, fixed along axis 0
+  for (int i = 1; i < D; ++i) held[i] = axis[i][0];
+  const double* first = axis[0].data();
+  for (int k = 0;;) {
+    for (int t = 0; t < n; ++t, ++k) {
+      double sum = first[t];
+      for (int i = 1; i < D; ++i) sum += held[i];
+      visit(k, sum);
+    }
+    int i = 1;
+    while (i < D && ++at[i] == n) {
+      at[i] = 0;
+      held[i] = axis[i][0];
+      ++i;
+    }
+    if (i == D) return;
+    held[i] = axis[i][at[i]];
+  }
+}
+
+}  // namespace
 
 template <int D>
 LeafSampler<D>::LeafSampler(const Field<D>& field, int parts) : field_(field), parts_(parts) {
@@ -17,6 +45,7 @@ LeafSampler<D>::LeafSampler(const Field<D>& field, int parts) : field_(field), p
   }
   corner2_.resize(corners);
   corner_object_.resize(corners);
+  corner_found_.resize(corners);
   sub_min2_.resize(subs);
   // Digits of a flat index in base `per_axis`, axis 0 least significant.
   const auto digits = [](int flat, int per_axis) {
@@ -24,7 +53,6 @@ LeafSampler<D>::LeafSampler(const Field<D>& field, int parts) : field_(field), p
     for (int i = 0; i < D; ++i, flat /= per_axis) at[i] = flat % per_axis;
     return at;
   };
-  for (int k = 0; k < corners; ++k) corner_at_.push_back(digits(k, parts + 1));
   for (int s = 0; s < subs; ++s) sub_at_.push_back(digits(s, parts));
 }
 
@@ -44,31 +72,44 @@ void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
   std::fill(corner2_.begin(), corner2_.end(), inf);
   std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
   const PointSet<D>& points = field_.points();
+  double* corner2 = corner2_.data();
+  double* sub_min2 = sub_min2_.data();
   for (const PointId p : candidates) {
-    const Vec<D>& x = points[p];
-    // The squared distances are sums over axes, so each axis is computed once per edge.
-    for (int i = 0; i < D; ++i) {
-      for (int t = 0; t <= parts_; ++t) {
-        const double d = edges_[i][t] - x[i];
-        corner_axis_[i][t] = d * d;
-      }
-      for (int t = 0; t < parts_; ++t)
-        sub_axis_[i][t] = axis_min_dist2(x[i], edges_[i][t], edges_[i][t + 1]);
-    }
+    axis_terms(points[p]);
+    for_each_grid_sum<D>(corner_axis_, parts_ + 1,
+                         [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
+    for_each_grid_sum<D>(sub_axis_, parts_,
+                         [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
+  }
+  // A corner's object is that of the first candidate at its minimum, as a running minimum
+  // would keep it; found in a second pass, and only where the candidates' objects differ.
+  const std::uint32_t first = points.object(candidates.front());
+  std::fill(corner_object_.begin(), corner_object_.end(), first);
+  if (std::all_of(candidates.begin(), candidates.end(),
+                  [&](PointId p) { return points.object(p) == first; }))
+    return;
+  std::fill(corner_found_.begin(), corner_found_.end(), 0);
+  for (const PointId p : candidates) {
+    axis_terms(points[p]);
     const std::uint32_t object = points.object(p);
-    for (int k = 0; k < static_cast<int>(corner2_.size()); ++k) {
-      double d2 = 0;
-      for (int i = 0; i < D; ++i) d2 += corner_axis_[i][corner_at_[k][i]];
-      if (d2 < corner2_[k]) {
-        corner2_[k] = d2;
-        corner_object_[k] = object;
-      }
+    for_each_grid_sum<D>(corner_axis_, parts_ + 1, [&](int k, double d2) {
+      if (corner_found_[k] || d2 != corner2[k]) return;
+      corner_found_[k] = 1;
+      corner_object_[k] = object;
+    });
+  }
+}
+
+template <int D>
+void LeafSampler<D>::axis_terms(const Vec<D>& x) {
+  // The squared distances are sums over axes, so each axis is computed once per edge.
+  for (int i = 0; i < D; ++i) {
+    for (int t = 0; t <= parts_; ++t) {
+      const double d = edges_[i][t] - x[i];
+      corner_axis_[i][t] = d * d;
     }
-    for (int s = 0; s < sub_count(); ++s) {
-      double d2 = 0;
-      for (int i = 0; i < D; ++i) d2 += sub_axis_[i][sub_at_[s][i]];
-      sub_min2_[s] = std::min(sub_min2_[s], d2);
-    }
+    for (int t = 0; t < parts_; ++t)
+      sub_axis_[i][t] = axis_min_dist2(x[i], edges_[i][t], edges_[i][t + 1]);
   }
 }
 

@@ -38,6 +38,9 @@ class LeafSampler {
 
  private:
   int corner(const std::array<int, D>& c) const;
+  /// One candidate's squared distances to the sub-box edges along each axis and to the sub-box
+  /// ranges, into corner_axis_ and sub_axis_.
+  void axis_terms(const Vec<D>& x);
 
   const Field<D>& field_;
   int parts_;
@@ -46,9 +49,9 @@ class LeafSampler {
   std::array<std::vector<double>, D> sub_axis_;
   std::vector<double> corner2_;               ///< field at the (parts + 1)^D corners
   std::vector<std::uint32_t> corner_object_;  ///< object of a nearest point at each corner
+  std::vector<char> corner_found_;            ///< corners whose object is known, while sampling
   std::vector<double> sub_min2_;
-  std::vector<std::array<int, D>> corner_at_;  ///< position of every corner along each axis
-  std::vector<std::array<int, D>> sub_at_;     ///< position of every sub-box along each axis
+  std::vector<std::array<int, D>> sub_at_;  ///< position of every sub-box along each axis
 };
 
 extern template class LeafSampler<2>;
