@@ -18,19 +18,34 @@ void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>&
       q = p;
     }
   }
-  std::array<Vec<D>, Dim<D>::children> corners;
-  std::array<double, Dim<D>::children> to_q;
-  for (int k = 0; k < Dim<D>::children; ++k) {
-    for (int i = 0; i < D; ++i) corners[k][i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
-    to_q[k] = dist2<D>(corners[k], points[q]) * (1 + 1e-12);
+  // Corners 2j and 2j + 1 differ along axis 0 only, so they are compared as a pair.
+  constexpr int pairs = Dim<D>::children / 2;
+  std::array<Eigen::Array2d, pairs> to_q;
+  for (int j = 0; j < pairs; ++j) {
+    for (int t = 0; t < 2; ++t) {
+      const int k = 2 * j + t;
+      Vec<D> corner;
+      for (int i = 0; i < D; ++i) corner[i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
+      to_q[j][t] = dist2<D>(corner, points[q]) * (1 + 1e-12);
+    }
   }
   for (const PointId p : candidates) {
-    for (int k = 0; k < Dim<D>::children; ++k) {
-      if (dist2<D>(corners[k], points[p]) <= to_q[k]) {
-        out.push_back(p);
-        break;
-      }
+    // A corner's squared distance is a sum of squared distances to the box's faces, one per
+    // axis, added in axis order as dist2 adds them.
+    const Vec<D>& x = points[p];
+    const Eigen::Array2d first = (Eigen::Array2d(box.lo[0], box.hi[0]) - x[0]).square();
+    std::array<std::array<double, 2>, D> face2;
+    for (int i = 1; i < D; ++i) {
+      const double lo = box.lo[i] - x[i], hi = box.hi[i] - x[i];
+      face2[i] = {lo * lo, hi * hi};
     }
+    bool nearer = false;
+    for (int j = 0; j < pairs; ++j) {
+      Eigen::Array2d d2 = first;
+      for (int i = 1; i < D; ++i) d2 += face2[i][(j >> (i - 1)) & 1];
+      nearer |= (d2 <= to_q[j]).any();
+    }
+    if (nearer) out.push_back(p);
   }
 }
 
