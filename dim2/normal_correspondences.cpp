@@ -56,14 +56,21 @@ class FloodFill {
           best = n;
         }
       }
-      for (const auto& nb : s_.adjacency.neighbours_of(a)) {
-        if (stamp_[nb.leaf] == visit_) continue;
-        stamp_[nb.leaf] = visit_;
+      // The new neighbours in the band, gathered branch-free: which ones are is unpredictable.
+      const auto around = s_.adjacency.neighbours_of(a);
+      if (gathered_.size() < around.size()) gathered_.resize(around.size());
+      std::size_t count = 0;
+      for (const auto& nb : around) {
         const LeafRecord& leaf = leaves_[nb.leaf];
-        if (leaf.dmin2 <= hi2 && lo2 <= leaf.dmax2 && shares(s_.nearest.of(nb.leaf))) {
-          heap_.push_back({min_dist2<2>(x, leaf.box), nb.leaf});
-          std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-        }
+        gathered_[count] = nb.leaf;
+        count += (stamp_[nb.leaf] != visit_) & (leaf.dmin2 <= hi2) & (lo2 <= leaf.dmax2);
+        stamp_[nb.leaf] = visit_;
+      }
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t b = gathered_[i];
+        if (!shares(s_.nearest.of(b))) continue;
+        heap_.push_back({min_dist2<2>(x, leaves_[b].box), b});
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
       }
     }
     return best;
@@ -87,6 +94,7 @@ class FloodFill {
   std::vector<std::uint32_t> mine_;   ///< the start leaf's candidates in the current search
   std::uint32_t visit_ = 0;
   std::vector<std::pair<double, std::uint32_t>> heap_;  ///< (box distance^2 to x, leaf)
+  std::vector<std::uint32_t> gathered_;                 ///< neighbours of the leaf popped last
   std::vector<LeafRecord> leaves_;
   std::vector<std::uint32_t> node_begin_;  ///< leaf i's nodes: nodes_[begin[i], begin[i+1])
   std::vector<std::pair<int, std::uint32_t>> nodes_;  ///< (level, node)
