@@ -29,6 +29,23 @@ bool same_direction(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
 constexpr std::uint32_t none = UINT32_MAX;
 constexpr int max_joining_passes = 16;
 
+/// Orders edges by (a, b, kind): bucketed by a in one counting pass, each node's few edges then
+/// sorted by (b, kind); a general sort of all edges was the subdivision's largest cost.
+void sort_by_ends(std::vector<MeshEdge>& edges, std::size_t nodes) {
+  std::vector<std::uint32_t> begin(nodes + 1, 0);
+  for (const MeshEdge& e : edges) ++begin[e.a + 1];
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  std::vector<MeshEdge> sorted(edges.size());
+  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
+  for (const MeshEdge& e : edges) sorted[fill[e.a]++] = e;
+  const auto by_far_end = [](const MeshEdge& e, const MeshEdge& f) {
+    return std::tie(e.b, e.kind) < std::tie(f.b, f.kind);
+  };
+  for (std::size_t v = 0; v < nodes; ++v)
+    std::sort(sorted.begin() + begin[v], sorted.begin() + begin[v + 1], by_far_end);
+  edges = std::move(sorted);
+}
+
 /// The repair loop over a graph whose edges are alive or dead, with half-edges 2e (a to b) and
 /// 2e + 1 (b to a) and faces traced from exact angular orders.
 class Subdivision {
@@ -61,19 +78,22 @@ class Subdivision {
   /// Nodes at equal coordinates become one, the lowest level (merged last) representing them;
   /// duplicate edges keep their strongest kind.
   void merge_coincident() {
-    std::vector<std::uint32_t> order(xy_.size());
-    std::iota(order.begin(), order.end(), 0u);
-    const auto rank = [&](std::uint32_t n) {
-      return level_[n] == merged_level ? INT32_MAX : level_[n];
+    // The sort keys side by side, not behind indices: the sort reads them many times.
+    struct Key {
+      double x, y;
+      int rank;
+      std::uint32_t node;
     };
-    std::sort(order.begin(), order.end(), [&](std::uint32_t u, std::uint32_t v) {
-      return std::make_tuple(xy_[u].x(), xy_[u].y(), rank(u), u) <
-             std::make_tuple(xy_[v].x(), xy_[v].y(), rank(v), v);
+    std::vector<Key> order(xy_.size());
+    for (std::uint32_t n = 0; n < xy_.size(); ++n)
+      order[n] = {xy_[n].x(), xy_[n].y(), level_[n] == merged_level ? INT32_MAX : level_[n], n};
+    std::sort(order.begin(), order.end(), [](const Key& u, const Key& v) {
+      return std::tie(u.x, u.y, u.rank, u.node) < std::tie(v.x, v.y, v.rank, v.node);
     });
     std::vector<std::uint32_t> to(xy_.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
-      const bool same = i > 0 && xy_[order[i]] == xy_[order[i - 1]];
-      to[order[i]] = same ? to[order[i - 1]] : order[i];
+      const bool same = i > 0 && order[i].x == order[i - 1].x && order[i].y == order[i - 1].y;
+      to[order[i].node] = same ? to[order[i - 1].node] : order[i].node;
       if (same) ++repairs_.coincident;
     }
     representative_.resize(xy_.size());
@@ -84,9 +104,7 @@ class Subdivision {
       if (e.a > e.b) std::swap(e.a, e.b);
     }
     std::erase_if(edges_, [](const MeshEdge& e) { return e.a == e.b; });
-    std::sort(edges_.begin(), edges_.end(), [](const MeshEdge& e, const MeshEdge& f) {
-      return std::tie(e.a, e.b, e.kind) < std::tie(f.a, f.b, f.kind);
-    });
+    sort_by_ends(edges_, xy_.size());
     edges_.erase(
         std::unique(edges_.begin(), edges_.end(),
                     [](const MeshEdge& e, const MeshEdge& f) { return e.a == f.a && e.b == f.b; }),
@@ -108,15 +126,21 @@ class Subdivision {
 
   /// Keeps each edge, strongest kind and then shortest first, unless it conflicts with one kept.
   void drop_crossings() {
-    std::vector<std::uint32_t> order(edges_.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::vector<double> len2(edges_.size());
-    for (std::size_t e = 0; e < edges_.size(); ++e) len2[e] = length2(edges_[e]);
-    std::sort(order.begin(), order.end(), [&](std::uint32_t e, std::uint32_t f) {
-      return std::tie(edges_[e].kind, len2[e], e) < std::tie(edges_[f].kind, len2[f], f);
+    struct Priority {
+      EdgeKind kind;
+      double len2;
+      std::uint32_t edge;
+    };
+    std::vector<Priority> priority(edges_.size());
+    for (std::uint32_t e = 0; e < edges_.size(); ++e)
+      priority[e] = {edges_[e].kind, length2(edges_[e]), e};
+    std::sort(priority.begin(), priority.end(), [](const Priority& e, const Priority& f) {
+      return std::tie(e.kind, e.len2, e.edge) < std::tie(f.kind, f.len2, f.edge);
     });
+    std::vector<std::uint32_t> order(edges_.size());
+    for (std::size_t r = 0; r < order.size(); ++r) order[r] = priority[r].edge;
     double typical = 0;
-    if (!order.empty()) typical = std::sqrt(len2[order[order.size() / 2]]);
+    if (!order.empty()) typical = std::sqrt(priority[order.size() / 2].len2);
     const EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
     // Each cell lists the edges through it in priority order, in one flat array: an edge need
     // only be checked against the kept edges before it, and a cell's scan stops at itself.
@@ -127,9 +151,11 @@ class Subdivision {
     std::partial_sum(begin.begin(), begin.end(), begin.begin());
     std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1), listed(begin.back());
     std::vector<std::array<Vec<2>, 2>> ends(order.size());
+    std::vector<Box<2>> boxes(order.size());
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
       const MeshEdge& e = edges_[order[rank]];
       ends[rank] = {xy_[e.a], xy_[e.b]};
+      boxes[rank] = {xy_[e.a].cwiseMin(xy_[e.b]), xy_[e.a].cwiseMax(xy_[e.b])};
       grid.for_each_cell(xy_[e.a], xy_[e.b],
                          [&](std::size_t cell) { listed[fill[cell]++] = rank; });
     }
@@ -138,11 +164,15 @@ class Subdivision {
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
       const Vec<2>& a = ends[rank][0];
       const Vec<2>& b = ends[rank][1];
+      const Box<2>& box = boxes[rank];
       bool clash = false;
+      // Most pairs in a cell have disjoint boxes, decided here before the exact test.
       grid.for_each_cell(a, b, [&](std::size_t cell) {
         for (std::uint32_t i = begin[cell]; !clash && listed[i] != rank; ++i) {
           const std::uint32_t f = listed[i];
-          clash = kept[f] && segments_conflict(a, b, ends[f][0], ends[f][1]);
+          const bool apart = (box.hi.array() < boxes[f].lo.array()).any() ||
+                             (boxes[f].hi.array() < box.lo.array()).any();
+          clash = kept[f] && !apart && segments_conflict(a, b, ends[f][0], ends[f][1]);
         }
       });
       if (clash) {
@@ -428,9 +458,7 @@ class Subdivision {
       if (a > b) std::swap(a, b);
       mesh.edges.push_back({a, b, edges_[e].kind});
     }
-    std::sort(mesh.edges.begin(), mesh.edges.end(), [](const MeshEdge& e, const MeshEdge& f) {
-      return std::tie(e.a, e.b) < std::tie(f.a, f.b);
-    });
+    sort_by_ends(mesh.edges, mesh.nodes.size());
     mesh.polygon_begin.push_back(0);
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
       if (!bounded_[f]) continue;
@@ -467,7 +495,7 @@ bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const 
     const Vec<2>& v = ac || ad ? a : b;
     const Vec<2>& p = ac || ad ? b : a;
     const Vec<2>& q = ac || bc ? d : c;
-    return orient(v, p, q) == 0 && same_direction(v, p, q);
+    return same_direction(v, p, q) && orient(v, p, q) == 0;
   }
   // Both ends of one segment strictly on one side of the other: apart, after two predicates.
   const int o1 = orient(a, b, c), o2 = orient(a, b, d);
