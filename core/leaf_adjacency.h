@@ -1,11 +1,14 @@
 /// @file
 /// Every leaf's neighbours at once, in flat arrays: the graph that flood fills, connectivity and
-/// local-maximum tests walk many times over, found once by the exact integer walk of neighbours.h.
+/// local-maximum tests walk many times over, found once by the exact integer walks of neighbours.h.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <span>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/neighbours.h"
@@ -20,7 +23,28 @@ class LeafAdjacency {
     Contact contact;     ///< face or corner
   };
 
-  explicit LeafAdjacency(const Tree<D>& tree) : LeafAdjacency(tree, Neighbourhood::all, nullptr) {}
+  /// Every leaf's face and corner neighbours, from one walk over the touching pairs.
+  explicit LeafAdjacency(const Tree<D>& tree)
+      : leaves_(tree.leaves()), dense_(tree.size(), none), begin_(leaves_.size() + 1, 0) {
+    for (std::uint32_t i = 0; i < leaves_.size(); ++i) dense_[index(leaves_[i])] = i;
+    std::vector<std::pair<std::uint32_t, Neighbour>> pairs;
+    for_each_touching_pair<D>(tree, [&](NodeId a, NodeId b) {
+      const Contact c = contact(tree, a, b);
+      const std::uint32_t da = dense_[index(a)], db = dense_[index(b)];
+      pairs.push_back({da, {db, c}});
+      pairs.push_back({db, {da, c}});
+      ++begin_[da + 1];
+      ++begin_[db + 1];
+    });
+    std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
+    list_.resize(pairs.size());
+    std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
+    for (const auto& [leaf, n] : pairs) list_[fill[leaf]++] = n;
+    // In Morton order, as the walk of neighbours() lists them.
+    for (std::uint32_t i = 0; i < leaves_.size(); ++i)
+      std::sort(list_.begin() + begin_[i], list_.begin() + begin_[i + 1],
+                [](const Neighbour& x, const Neighbour& y) { return x.leaf < y.leaf; });
+  }
 
   /// Only the neighbours of `kind`, and only of the leaves `wanted` says (every leaf if null;
   /// the others get none): walks that need a few leaves' faces skip most of the work.

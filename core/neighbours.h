@@ -95,6 +95,51 @@ void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out)
   }
 }
 
+/// Calls fn(a, b) once for every unordered pair of distinct leaves whose closed boxes meet, in
+/// time linear in the pairs: within each node its children's pairs, across two touching nodes
+/// the children of the larger that touch the other (every 2^D children meet at their centre).
+template <int D, class Fn>
+void for_each_touching_pair(const Tree<D>& tree, Fn&& fn) {
+  struct Walk {
+    const Tree<D>& tree;
+    Fn& fn;
+    bool touch(NodeId a, NodeId b) const {
+      const Node<D>& na = tree.node(a);
+      const Node<D>& nb = tree.node(b);
+      const std::uint64_t sa = Tree<D>::cells(na.level), sb = Tree<D>::cells(nb.level);
+      bool meets = true;
+      for (int i = 0; i < D; ++i) {
+        meets &= std::uint64_t{na.anchor[i]} <= nb.anchor[i] + sb &&
+                 std::uint64_t{nb.anchor[i]} <= na.anchor[i] + sa;
+      }
+      return meets;
+    }
+    void within(NodeId n) {
+      if (tree.is_leaf(n)) return;
+      for (int k = 0; k < Dim<D>::children; ++k) within(tree.child(n, k));
+      for (int k = 0; k < Dim<D>::children; ++k)
+        for (int l = k + 1; l < Dim<D>::children; ++l) across(tree.child(n, k), tree.child(n, l));
+    }
+    /// @pre a and b touch and neither holds the other
+    void across(NodeId a, NodeId b) {
+      const Node<D>& na = tree.node(a);
+      const Node<D>& nb = tree.node(b);
+      if (na.is_leaf() && nb.is_leaf()) {
+        fn(a, b);
+        return;
+      }
+      if (!na.is_leaf() && (nb.is_leaf() || na.level <= nb.level)) {
+        for (int k = 0; k < Dim<D>::children; ++k)
+          if (const NodeId c = tree.child(a, k); touch(c, b)) across(c, b);
+      } else {
+        for (int k = 0; k < Dim<D>::children; ++k)
+          if (const NodeId c = tree.child(b, k); touch(a, c)) across(a, c);
+      }
+    }
+  };
+  Walk{tree, fn}.within(Tree<D>::root());
+}
+
 /// Appends to `out` the leaves meeting `leaf` of the wanted kind: all (face or corner), face only,
 /// or corner only. The leaf itself is never included.
 enum class Neighbourhood { all, face, corner };

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "core/leaf_adjacency.h"
 #include "tests/point_sets.h"
 
 namespace cdf::test {
@@ -59,6 +60,44 @@ TYPED_TEST(NeighboursTest, EqualABruteForceAdjacencyTestOverAllLeaves) {
       }
     }
   }
+}
+
+/// A random tree whose leaf levels differ sharply between neighbours.
+template <int D>
+Tree<D> random_tree(unsigned seed, int splits) {
+  Tree<D> t(Vec<D>::Zero(), 1.0);
+  std::mt19937_64 rng(seed);
+  for (int s = 0; s < splits; ++s) {
+    const auto leaves = t.leaves();
+    const NodeId n = leaves[(rng() % leaves.size() + rng() % leaves.size()) / 2];
+    if (t.node(n).level < 14) t.split(n);
+  }
+  return t;
+}
+
+/// The all-neighbours graph, found from the touching pairs, lists what the walk from the root
+/// finds for every leaf, in the same order and with the same contacts.
+TYPED_TEST(NeighboursTest, AdjacencyEqualsTheWalkFromTheRoot) {
+  constexpr int D = TypeParam::value;
+  for (unsigned seed : {4u, 5u, 6u}) {
+    const Tree<D> t = random_tree<D>(seed, D == 2 ? 400 : 150);
+    const LeafAdjacency<D> adjacency(t);
+    ASSERT_EQ(adjacency.size(), t.leaves().size());
+    std::vector<NodeId> walk;
+    for (std::uint32_t i = 0; i < adjacency.size(); ++i) {
+      walk.clear();
+      neighbours(t, adjacency.leaf(i), Neighbourhood::all, walk);
+      const auto listed = adjacency.neighbours_of(i);
+      ASSERT_EQ(listed.size(), walk.size()) << "leaf " << i;
+      for (std::size_t k = 0; k < walk.size(); ++k) {
+        ASSERT_EQ(adjacency.leaf(listed[k].leaf), walk[k]) << "leaf " << i;
+        ASSERT_EQ(listed[k].contact, contact(t, adjacency.leaf(i), walk[k]));
+      }
+    }
+  }
+  const LeafAdjacency<D> single(Tree<D>(Vec<D>::Zero(), 1.0));
+  ASSERT_EQ(single.size(), 1u);
+  EXPECT_TRUE(single.neighbours_of(0).empty());
 }
 
 }  // namespace
