@@ -204,20 +204,21 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
 }
 
 template <int D>
-void CellEvaluator<D>::grid_terms(std::span<const PointId> in, int n) {
-  const int m = 2 * n;
+void CellEvaluator<D>::grid_coordinates(std::span<const PointId> in, int n) {
   const Eigen::Index k = static_cast<Eigen::Index>(in.size());
-  if (columns_.rows() < k) columns_.resize(k, D + D * m);
-  // One column per quantity, one row per candidate: every step below is a loop over the
+  if (columns_.rows() < k) columns_.resize(k, D + D * 2 * n);
+  // One column per quantity, one row per candidate: every step on them is a loop over the
   // candidates that vectorises.
   for (Eigen::Index c = 0; c < k; ++c)
     for (int i = 0; i < D; ++i) columns_(c, i) = points_[in[c]][i];
-  for (int i = 0; i < D; ++i) {
-    const double* e = &grid_edges_[std::size_t(i) * (m + 1)];
-    const auto p = columns_.col(i).head(k);
-    for (int j = 0; j < m; ++j)
-      columns_.col(D + i * m + j).head(k) = (p - e[j]).max(e[j + 1] - p).square();
-  }
+}
+
+template <int D>
+void CellEvaluator<D>::grid_column(int i, int j, int n, Eigen::Index k) {
+  const int m = 2 * n;
+  const double* e = &grid_edges_[std::size_t(i) * (m + 1)];
+  const auto p = columns_.col(i).head(k);
+  columns_.col(D + i * m + j).head(k) = (p - e[j]).max(e[j + 1] - p).square();
 }
 
 template <int D>
@@ -225,7 +226,9 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::grid_bounds(std::span<con
                                                                    int n) {
   const int m = 2 * n;
   const Eigen::Index k = static_cast<Eigen::Index>(in.size());
-  grid_terms(in, n);
+  grid_coordinates(in, n);
+  for (int i = 0; i < D; ++i)
+    for (int j = 0; j < m; ++j) grid_column(i, j, n, k);
   auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
   double* best = grid_best_.data();
   if constexpr (D == 2) {
@@ -256,8 +259,16 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<c
                                                                      int n) {
   const int m = 2 * n;
   const Eigen::Index k = static_cast<Eigen::Index>(in.size());
-  grid_terms(in, n);
-  auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
+  grid_coordinates(in, n);
+  // Only the columns of the sub-boxes computed exactly are filled, when first needed.
+  std::array<bool, D * 2 * max_subsamples> filled{};
+  auto term = [&](int i, int j) {
+    if (!filled[i * m + j]) {
+      grid_column(i, j, n, k);
+      filled[i * m + j] = true;
+    }
+    return columns_.col(D + i * m + j).head(k);
+  };
   // A child's bound is the largest of its sub-boxes' bounds, each a minimum over the candidates.
   // Any one candidate's farthest-corner distance bounds a sub-box's from above, so the child's
   // seed (its loose bound's minimiser) gives every sub-box an upper bound; sub-boxes are

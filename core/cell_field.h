@@ -115,8 +115,11 @@ class CellEvaluator {
   /// The children's dmax2 for n parts per axis, skipping the sub-boxes that cannot raise a
   /// child's maximum (upper bounds from each child's loose-bound minimiser, seeds_).
   std::array<double, Dim<D>::children> pruned_bounds(std::span<const PointId> in, int n);
-  /// The columns of the candidates' coordinates and per-axis terms over grid_edges_.
-  void grid_terms(std::span<const PointId> in, int n);
+  /// The columns of the candidates' coordinates, sized for the per-axis terms of 2n parts.
+  void grid_coordinates(std::span<const PointId> in, int n);
+  /// The column of the first k candidates' farthest-end distances to part j of axis i of the
+  /// 2n-part grid over grid_edges_.
+  void grid_column(int i, int j, int n, Eigen::Index k);
 
   const PointSet<D>& points_;
   const Tree<D>& tree_;
