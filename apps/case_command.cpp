@@ -54,7 +54,7 @@ int run_voronoi_case(const std::string& name, const std::filesystem::path& dir) 
   std::ostream& sites = staged.open((dir / "sites.csv").string());
   sites << "x,y\n";
   for (const Vec<2>& s : c.input.sites)
-    sites << format_real(s.x()) << ',' << format_real(s.y()) << '\n';
+    sites << real_text(s.x()) << ',' << real_text(s.y()) << '\n';
   write_poly(c.poly, staged.open((dir / "input.poly").string()));
   staged.commit();
   std::cout << c.name << ": " << voronoi_summary(mesh) << " -> " << dir.string() << "\n";
@@ -75,7 +75,7 @@ int run_offset_case(const std::string& name, const std::filesystem::path& dir) {
     std::ostream& points = staged.open((dir / "input.csv").string());
     points << "x,y,z\n";
     for (const Vec<3>& x : c.points.coords())
-      points << format_real(x[0]) << ',' << format_real(x[1]) << ',' << format_real(x[2]) << '\n';
+      points << real_text(x[0]) << ',' << real_text(x[1]) << ',' << real_text(x[2]) << '\n';
   }
   staged.commit();
   std::cout << c.name << ": " << result.points->size() << " surface points, "

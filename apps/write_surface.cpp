@@ -32,7 +32,7 @@ void write_offset_stats(const OffsetSurfaces& s, std::ostream& out) {
       << ",\n  \"leaves\": " << s.field.tree().leaf_count()
       << ",\n  \"candidates\": " << s.field.candidate_count() << ",\n  \"levels\": [";
   for (std::size_t k = 0; k < s.levels.size(); ++k)
-    out << (k ? ", " : "") << format_real(s.levels[k]);
+    out << (k ? ", " : "") << real_text(s.levels[k]);
   out << "],\n  \"nodes\": " << s.nodes.size() << ",\n  \"nodes_per_level\": [";
   for (std::size_t k = 0; k < per_level.size(); ++k) out << (k ? ", " : "") << per_level[k];
   out << "],\n  \"edges\": " << s.edges.size() << ",\n  \"seconds\": ";

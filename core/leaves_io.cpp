@@ -1,16 +1,15 @@
 #include "core/leaves_io.h"
 
-#include <cstdio>
 #include <string>
+
+#include "core/text_fields.h"
 
 namespace cdf {
 namespace {
 
 /// Appends a real that reads back exactly.
 void put_real(std::string& s, double v) {
-  char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%.17g", v);
-  s.append(buf, n);
+  s += real_text(v).view();
 }
 
 void put_uint(std::string& s, std::uint64_t v) {

@@ -34,10 +34,10 @@ inline void write_seconds_json(const PhaseSeconds& seconds, std::ostream& out) {
   double total = 0;
   out << '{';
   for (const auto& [phase, s] : seconds) {
-    out << '"' << phase << "\": " << format_real(s, 6) << ", ";
+    out << '"' << phase << "\": " << real_text(s, 6) << ", ";
     total += s;
   }
-  out << "\"total\": " << format_real(total, 6) << '}';
+  out << "\"total\": " << real_text(total, 6) << '}';
 }
 
 }  // namespace cdf

@@ -1,9 +1,11 @@
 #include "core/text_fields.h"
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <system_error>
 
 #include "core/errors.h"
 
@@ -64,10 +66,17 @@ std::vector<double> parse_real_list(std::string_view text, const std::string& wh
   return out;
 }
 
+RealText::RealText(double v, int digits) {
+  // to_chars with a precision is specified as printf's %.*g, without printf's multiprecision
+  // digit generation (most of the time of writing a mesh).
+  const auto [end, error] = std::to_chars(chars_.data(), chars_.data() + chars_.size(), v,
+                                          std::chars_format::general, digits);
+  assert(error == std::errc());
+  size_ = static_cast<std::size_t>(end - chars_.data());
+}
+
 std::string format_real(double v, int digits) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return std::string(real_text(v, digits).view());
 }
 
 }  // namespace cdf

@@ -2,6 +2,9 @@
 /// Splitting and parsing the fields of text input lines, with errors that name the place.
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +26,27 @@ double parse_real(std::string_view field, const std::string& where);
 /// Parses a whole field as a non-negative integer that fits 32 bits.
 /// @throw InputError otherwise
 std::uint32_t parse_index(std::string_view field, const std::string& where);
+
+/// A real as printf's %.*g writes it, in a buffer of its own: written to a stream or appended to
+/// a string without allocating, where the output files write millions of them.
+class RealText {
+ public:
+  RealText(double v, int digits);
+  std::string_view view() const { return {chars_.data(), size_}; }
+
+ private:
+  std::array<char, 40> chars_;
+  std::size_t size_;
+};
+
+inline std::ostream& operator<<(std::ostream& out, const RealText& r) {
+  return out << r.view();
+}
+
+/// A real with `digits` significant digits (17, the default, reads back exactly).
+inline RealText real_text(double v, int digits = 17) {
+  return {v, digits};
+}
 
 /// Formats a real with `digits` significant digits (17, the default, reads back exactly).
 std::string format_real(double v, int digits = 17);

@@ -26,8 +26,12 @@ template <int D>
 void write_vtu_points(std::span<const Vec<D>> points, std::ostream& out) {
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const Vec<D>& x : points) {
-    out << format_real(x[0]) << ' ' << format_real(x[1]) << ' '
-        << (D == 3 ? format_real(x[D - 1]) : "0") << '\n';
+    out << real_text(x[0]) << ' ' << real_text(x[1]) << ' ';
+    if constexpr (D == 3) {
+      out << real_text(x[2]) << '\n';
+    } else {
+      out << "0\n";
+    }
   }
   out << "</DataArray>\n</Points>\n";
 }

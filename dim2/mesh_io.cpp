@@ -12,7 +12,7 @@ namespace cdf {
 void write_nodes_csv(const PolygonMesh& mesh, std::ostream& out) {
   out << "x,y,level\n";
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
-    out << format_real(mesh.nodes[n].x()) << ',' << format_real(mesh.nodes[n].y()) << ','
+    out << real_text(mesh.nodes[n].x()) << ',' << real_text(mesh.nodes[n].y()) << ','
         << mesh.levels[n] << '\n';
 }
 
@@ -38,7 +38,7 @@ void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distan
          "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
   for (const int level : mesh.levels) out << level << '\n';
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
-  for (const double d : wall_distance) out << format_real(d) << '\n';
+  for (const double d : wall_distance) out << real_text(d) << '\n';
   out << "</DataArray>\n</PointData>\n";
   write_vtu_points<2>(mesh.nodes, out);
   out << "<Cells>\n"
@@ -122,8 +122,7 @@ void write_mesh_msh(const PolygonMesh& mesh, std::ostream& out) {
   const std::size_t n = mesh.nodes.size();
   out << "$Nodes\n1 " << n << " 1 " << n << "\n2 1 0 " << n << '\n';
   for (std::size_t i = 1; i <= n; ++i) out << i << '\n';
-  for (const Vec<2>& x : mesh.nodes)
-    out << format_real(x.x()) << ' ' << format_real(x.y()) << " 0\n";
+  for (const Vec<2>& x : mesh.nodes) out << real_text(x.x()) << ' ' << real_text(x.y()) << " 0\n";
   out << "$EndNodes\n";
   const int blocks = !surface.empty() + !outer.empty() + !triangles.empty() + !quads.empty();
   const std::size_t elements = surface.size() + outer.size() + triangles.size() + quads.size();

@@ -99,14 +99,14 @@ PolyFile read_poly_file(const std::string& path) {
 void write_poly(const PolyFile& poly, std::ostream& out) {
   out << "# vertices: number x y\n" << poly.vertices.size() << " 2 0 0\n";
   for (std::size_t i = 0; i < poly.vertices.size(); ++i)
-    out << i + 1 << ' ' << format_real(poly.vertices[i].x()) << ' '
-        << format_real(poly.vertices[i].y()) << '\n';
+    out << i + 1 << ' ' << real_text(poly.vertices[i].x()) << ' ' << real_text(poly.vertices[i].y())
+        << '\n';
   out << "# segments: number from to\n" << poly.segments.size() << " 0\n";
   for (std::size_t j = 0; j < poly.segments.size(); ++j)
     out << j + 1 << ' ' << poly.segments[j][0] + 1 << ' ' << poly.segments[j][1] + 1 << '\n';
   out << "# holes: number x y\n" << poly.holes.size() << '\n';
   for (std::size_t k = 0; k < poly.holes.size(); ++k)
-    out << k + 1 << ' ' << format_real(poly.holes[k].x()) << ' ' << format_real(poly.holes[k].y())
+    out << k + 1 << ' ' << real_text(poly.holes[k].x()) << ' ' << real_text(poly.holes[k].y())
         << '\n';
 }
 

@@ -55,8 +55,7 @@ TriangleMesh read_obj(std::istream& in, const std::string& name) {
 
 void write_obj(const TriangleMesh& mesh, std::ostream& out) {
   for (const Vec<3>& v : mesh.vertices)
-    out << "v " << format_real(v[0]) << ' ' << format_real(v[1]) << ' ' << format_real(v[2])
-        << '\n';
+    out << "v " << real_text(v[0]) << ' ' << real_text(v[1]) << ' ' << real_text(v[2]) << '\n';
   for (const auto& t : mesh.triangles)
     out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
 }

@@ -8,8 +8,8 @@ namespace cdf {
 void write_offset_nodes_csv(const OffsetSurfaces& s, std::ostream& out) {
   out << "x,y,z,level\n";
   for (std::size_t n = 0; n < s.nodes.size(); ++n)
-    out << format_real(s.nodes[n][0]) << ',' << format_real(s.nodes[n][1]) << ','
-        << format_real(s.nodes[n][2]) << ',' << s.level[n] << '\n';
+    out << real_text(s.nodes[n][0]) << ',' << real_text(s.nodes[n][1]) << ','
+        << real_text(s.nodes[n][2]) << ',' << s.level[n] << '\n';
 }
 
 void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& out) {
@@ -19,7 +19,7 @@ void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& out) {
          "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
   for (const int level : s.level) out << level << '\n';
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"wall_distance\" format=\"ascii\">\n";
-  for (const double d : s.wall_distance) out << format_real(d) << '\n';
+  for (const double d : s.wall_distance) out << real_text(d) << '\n';
   out << "</DataArray>\n</PointData>\n";
   write_vtu_points<3>(s.nodes, out);
   out << "<Cells>\n"

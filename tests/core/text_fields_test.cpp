@@ -1,0 +1,64 @@
+#include "core/text_fields.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <random>
+
+namespace cdf::test {
+namespace {
+
+std::string printf_g(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+/// The writers' reals are printf's %.*g text, character for character, and 17 digits read back
+/// exactly: random bit patterns (subnormals included), decimals, integers, powers of two, zeros
+/// and the extremes.
+TEST(RealText, IsPrintfsTextAndReadsBack) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.1,
+                                0.5,
+                                1e-300,
+                                std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::lowest(),
+                                std::numeric_limits<double>::infinity(),
+                                123456789012345678.0,
+                                9.5,
+                                0.000123456};
+  for (int k = -1074; k <= 1023; k += 7) values.push_back(std::ldexp(1.0, k));
+  for (int k = 0; k < 20000; ++k) {
+    const double bits = std::bit_cast<double>(rng());
+    if (std::isfinite(bits)) values.push_back(bits);
+    values.push_back(unit(rng) * std::pow(10.0, static_cast<int>(rng() % 40) - 20));
+    values.push_back(static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000));
+  }
+  for (const double v : values) {
+    for (const int digits : {1, 3, 6, 9, 15, 16, 17}) {
+      ASSERT_EQ(real_text(v, digits).view(), printf_g(v, digits)) << digits;
+      ASSERT_EQ(format_real(v, digits), printf_g(v, digits));
+    }
+    if (std::isfinite(v)) {
+      const std::string text(real_text(v).view());
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(std::strtod(text.c_str(), nullptr)),
+                std::bit_cast<std::uint64_t>(v))
+          << text;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cdf::test
