@@ -3,8 +3,6 @@
 #include <png.h>
 
 #include <algorithm>
-#include <boost/gil.hpp>
-#include <boost/gil/extension/io/png.hpp>
 #include <cstdint>
 #include <fstream>
 
@@ -47,14 +45,13 @@ GrayImage read_png(const std::string& path) {
 }
 
 void write_png(const GrayImage& image, const std::string& path) {
-  const auto view = boost::gil::interleaved_view(
-      image.width, image.height,
-      reinterpret_cast<const boost::gil::gray8_pixel_t*>(image.gray.data()), image.width);
-  try {
-    boost::gil::write_view(path, view, boost::gil::png_tag{});
-  } catch (const std::exception& e) {
-    throw InputError(path + ": cannot write PNG: " + e.what());
-  }
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_GRAY;
+  if (!png_image_write_to_file(&png, path.c_str(), 0, image.gray.data(), image.width, nullptr))
+    throw InputError(path + ": cannot write PNG: " + png.message);
 }
 
 }  // namespace cdf
