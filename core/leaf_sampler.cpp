@@ -7,9 +7,11 @@ namespace cdf {
 namespace {
 
 /// Calls visit(k, sum) for every point k of an n^D grid, axis 0 fastest, where sum adds
-/// axis[i][digit i of k] over the axes in axis order.
-template <int D, class Visit>
-void for_each_grid_sum(const std::array<std::vector<double>, D>& axis, int n, Visit&& visit) {
+/// axis[i][digit i of k] over the axes in axis order; N, when not 0, is n known statically.
+template <int D, int N = 0, class Visit>
+void for_each_grid_sum(const std::array<std::vector<double>, D>& axis, int dynamic_n,
+                       Visit&& visit) {
+  const int n = N > 0 ? N : dynamic_n;
   std::array<int, D> at{};
   std::array<double, D> held{};  // axis[i][at[i]] for the outer axes, fixed along axis 0
   for (int i = 1; i < D; ++i) held[i] = axis[i][0];
@@ -71,16 +73,26 @@ void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
   const double inf = std::numeric_limits<double>::infinity();
   std::fill(corner2_.begin(), corner2_.end(), inf);
   std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
-  const PointSet<D>& points = field_.points();
-  double* corner2 = corner2_.data();
-  double* sub_min2 = sub_min2_.data();
-  for (const PointId p : candidates) {
-    axis_terms(points[p]);
-    for_each_grid_sum<D>(corner_axis_, parts_ + 1,
-                         [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
-    for_each_grid_sum<D>(sub_axis_, parts_,
-                         [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
+  // The grids' rows are a few values long: with their length known statically they unroll.
+  switch (parts_) {
+    case 1:
+      running_minima<1>(candidates);
+      break;
+    case 2:
+      running_minima<2>(candidates);
+      break;
+    case 3:
+      running_minima<3>(candidates);
+      break;
+    case 5:
+      running_minima<5>(candidates);
+      break;
+    default:
+      running_minima<0>(candidates);
+      break;
   }
+  const PointSet<D>& points = field_.points();
+  const double* corner2 = corner2_.data();
   // A corner's object is that of the first candidate at its minimum, as a running minimum
   // would keep it; found in a second pass, and only where the candidates' objects differ.
   const std::uint32_t first = points.object(candidates.front());
@@ -90,7 +102,7 @@ void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
     return;
   std::fill(corner_found_.begin(), corner_found_.end(), 0);
   for (const PointId p : candidates) {
-    axis_terms(points[p]);
+    axis_terms<0>(points[p]);
     const std::uint32_t object = points.object(p);
     for_each_grid_sum<D>(corner_axis_, parts_ + 1, [&](int k, double d2) {
       if (corner_found_[k] || d2 != corner2[k]) return;
@@ -101,14 +113,31 @@ void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
 }
 
 template <int D>
+template <int N>
+void LeafSampler<D>::running_minima(std::span<const PointId> candidates) {
+  constexpr int corners_per_axis = N > 0 ? N + 1 : 0;
+  double* corner2 = corner2_.data();
+  double* sub_min2 = sub_min2_.data();
+  for (const PointId p : candidates) {
+    axis_terms<N>(field_.points()[p]);
+    for_each_grid_sum<D, corners_per_axis>(
+        corner_axis_, parts_ + 1, [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
+    for_each_grid_sum<D, N>(sub_axis_, parts_,
+                            [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
+  }
+}
+
+template <int D>
+template <int N>
 void LeafSampler<D>::axis_terms(const Vec<D>& x) {
+  const int parts = N > 0 ? N : parts_;
   // The squared distances are sums over axes, so each axis is computed once per edge.
   for (int i = 0; i < D; ++i) {
-    for (int t = 0; t <= parts_; ++t) {
+    for (int t = 0; t <= parts; ++t) {
       const double d = edges_[i][t] - x[i];
       corner_axis_[i][t] = d * d;
     }
-    for (int t = 0; t < parts_; ++t)
+    for (int t = 0; t < parts; ++t)
       sub_axis_[i][t] = axis_min_dist2(x[i], edges_[i][t], edges_[i][t + 1]);
   }
 }
