@@ -16,7 +16,6 @@ CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, 
   edges_.resize(std::size_t(D) * (parts_ + 1));
   terms_.resize(std::size_t(D) * parts_);
   grid_best_.resize(boxes << D);
-  order_.resize(boxes);
   grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
 }
 
@@ -293,20 +292,23 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<c
           double upper = seed[0][j0] + seed[1][j1];
           if constexpr (D == 3) upper += seed[2][j2];
           best_[box] = upper;
-          order_[box] = box;
         }
       }
     }
-    std::sort(order_.begin(), order_.begin() + boxes,
-              [&](int x, int y) { return best_[x] > best_[y]; });
+    // The largest upper bound left, by a scan each time: one or two sub-boxes are usually
+    // computed, far fewer steps than sorting them all.
     double largest = 0;
-    for (int t = 0; t < boxes && best_[order_[t]] > largest; ++t) {
-      const int j0 = offset[0] + order_[t] % n, j1 = offset[1] + order_[t] / n % n;
+    for (;;) {
+      int top = 0;
+      for (int b = 1; b < boxes; ++b) top = best_[b] > best_[top] ? b : top;
+      if (!(best_[top] > largest)) break;
+      best_[top] = -std::numeric_limits<double>::infinity();
+      const int j0 = offset[0] + top % n, j1 = offset[1] + top / n % n;
       double exact;
       if constexpr (D == 2)
         exact = (term(0, j0) + term(1, j1)).minCoeff();
       else
-        exact = (term(0, j0) + term(1, j1) + term(2, offset[2] + order_[t] / (n * n))).minCoeff();
+        exact = (term(0, j0) + term(1, j1) + term(2, offset[2] + top / (n * n))).minCoeff();
       largest = std::max(largest, exact);
     }
     dmax2[c] = largest;

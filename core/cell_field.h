@@ -124,13 +124,14 @@ class CellEvaluator {
   const PointSet<D>& points_;
   const Tree<D>& tree_;
   int parts_;
-  std::vector<double> mind2_;      ///< per input point
-  std::vector<double> best_;       ///< per sub-box: the smallest farthest-corner distance so far
+  std::vector<double> mind2_;  ///< per input point
+  /// per sub-box: the smallest farthest-corner distance so far (pruned_bounds: the upper bounds
+  /// of the sub-boxes not yet computed)
+  std::vector<double> best_;
   std::vector<double> edges_;      ///< D rows of parts_ + 1 sub-box edges
   std::vector<double> terms_;      ///< D rows of parts_ per-axis farthest-end distances
   std::vector<double> grid_best_;  ///< best_ and edges_ of the parent's 2N-part grid
   std::vector<double> grid_edges_;
-  std::vector<int> order_;                       ///< sub-boxes by decreasing upper bound
   std::array<PointId, Dim<D>::children> seeds_;  ///< per child: its loose bound's minimiser
   std::vector<double> halves_;  ///< per candidate and axis: mind2 to the lower and upper half
   Eigen::ArrayXXd columns_;     ///< per candidate: coordinates and per-axis terms of the grid
