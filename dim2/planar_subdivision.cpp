@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <span>
 #include <tuple>
 
 #include "core/disjoint_sets.h"
@@ -186,13 +187,19 @@ class Subdivision {
 
   void remove_hanging() {
     std::vector<std::uint32_t> degree(xy_.size(), 0);
-    std::vector<std::vector<std::uint32_t>> incident(xy_.size());
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
       if (!alive_[e]) continue;
-      for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
-        ++degree[v];
-        incident[v].push_back(e);
-      }
+      ++degree[edges_[e].a];
+      ++degree[edges_[e].b];
+    }
+    // Each node's live edges, in one flat array.
+    std::vector<std::uint32_t> begin(xy_.size() + 1, 0);
+    std::partial_sum(degree.begin(), degree.end(), begin.begin() + 1);
+    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1), incident(begin.back());
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      if (!alive_[e]) continue;
+      incident[fill[edges_[e].a]++] = e;
+      incident[fill[edges_[e].b]++] = e;
     }
     std::vector<std::uint32_t> ends;
     for (std::uint32_t v = 0; v < xy_.size(); ++v)
@@ -201,7 +208,8 @@ class Subdivision {
       const std::uint32_t v = ends.back();
       ends.pop_back();
       if (degree[v] != 1) continue;
-      for (const std::uint32_t e : incident[v]) {
+      for (std::uint32_t i = begin[v]; i < begin[v + 1]; ++i) {
+        const std::uint32_t e = incident[i];
         if (!alive_[e]) continue;
         alive_[e] = 0;
         ++repairs_.hanging;
@@ -325,19 +333,23 @@ class Subdivision {
     return any;
   }
 
-  std::vector<std::uint32_t> face_nodes(std::uint32_t f) const {
-    std::vector<std::uint32_t> nodes;
+  /// Appends face f's nodes, in order, to `nodes`.
+  void append_face_nodes(std::uint32_t f, std::vector<std::uint32_t>& nodes) const {
     const std::uint32_t h0 = face_first_[f];
     std::uint32_t h = h0;
     do {
       nodes.push_back(origin(h));
       h = next(h);
     } while (h != h0);
+  }
+  std::vector<std::uint32_t> face_nodes(std::uint32_t f) const {
+    std::vector<std::uint32_t> nodes;
+    append_face_nodes(f, nodes);
     return nodes;
   }
 
   /// Winding number of the face's boundary about q, exactly; q is on no boundary edge.
-  bool inside(const std::vector<std::uint32_t>& ring, const Vec<2>& q) const {
+  bool inside(std::span<const std::uint32_t> ring, const Vec<2>& q) const {
     int turns = 0;
     for (std::size_t i = 0; i < ring.size(); ++i)
       turns += winding(xy_[ring[i]], xy_[ring[(i + 1) % ring.size()]], q);
@@ -358,17 +370,24 @@ class Subdivision {
       if (!bounded_[f]) outer.push_back(f);
     }
     if (outer.size() < 2) return false;
-    std::vector<std::vector<std::uint32_t>> rings(face_first_.size());
+    // The bounded faces' rings in one flat array: ring f is ring_nodes[ring_begin[f], [f + 1]).
+    std::vector<std::uint32_t> ring_nodes, ring_begin(face_first_.size() + 1, 0);
     std::vector<Box<2>> boxes(face_first_.size());
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      const std::size_t first = ring_nodes.size();
+      if (bounded_[f]) append_face_nodes(f, ring_nodes);
+      ring_begin[f + 1] = static_cast<std::uint32_t>(ring_nodes.size());
       if (!bounded_[f]) continue;
-      rings[f] = face_nodes(f);
-      boxes[f] = {xy_[rings[f][0]], xy_[rings[f][0]]};
-      for (const std::uint32_t v : rings[f]) {
-        boxes[f].lo = boxes[f].lo.cwiseMin(xy_[v]);
-        boxes[f].hi = boxes[f].hi.cwiseMax(xy_[v]);
+      boxes[f] = {xy_[ring_nodes[first]], xy_[ring_nodes[first]]};
+      for (std::size_t i = first; i < ring_nodes.size(); ++i) {
+        boxes[f].lo = boxes[f].lo.cwiseMin(xy_[ring_nodes[i]]);
+        boxes[f].hi = boxes[f].hi.cwiseMax(xy_[ring_nodes[i]]);
       }
     }
+    const auto ring = [&](std::uint32_t f) {
+      return std::span<const std::uint32_t>(ring_nodes.data() + ring_begin[f],
+                                            ring_begin[f + 1] - ring_begin[f]);
+    };
     EdgeGrid grid = grid_of_nodes(edges_.size(), 0);
     for (std::uint32_t e = 0; e < edges_.size(); ++e)
       if (alive_[e]) grid.insert(e, xy_[edges_[e].a], xy_[edges_[e].b]);
@@ -380,8 +399,8 @@ class Subdivision {
       double around_area = HUGE_VAL;
       for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
         if (!bounded_[f] || component_of_face[f] == component_of_face[o]) continue;
-        if (!within_box(q, boxes[f].lo, boxes[f].hi) || !inside(rings[f], q)) continue;
-        const double a = ring_area(xy_, rings[f]);
+        if (!within_box(q, boxes[f].lo, boxes[f].hi) || !inside(ring(f), q)) continue;
+        const double a = ring_area(xy_, ring(f));
         if (a < around_area) {
           around_area = a;
           around = f;
@@ -389,7 +408,7 @@ class Subdivision {
       }
       if (around == none) continue;
       changed = true;
-      if (!join || !bridge_twice(island, rings[around], grid))
+      if (!join || !bridge_twice(island, ring(around), grid))
         remove_component(component_of_face[o], components);
     }
     return changed;
@@ -404,8 +423,8 @@ class Subdivision {
     return !clash;
   }
 
-  bool bridge_twice(const std::vector<std::uint32_t>& island,
-                    const std::vector<std::uint32_t>& around, EdgeGrid& grid) {
+  bool bridge_twice(std::span<const std::uint32_t> island, std::span<const std::uint32_t> around,
+                    EdgeGrid& grid) {
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
     for (const std::uint32_t u : island)
       for (const std::uint32_t w : around) pairs.emplace_back(dist2<2>(xy_[u], xy_[w]), u, w);
@@ -462,7 +481,10 @@ class Subdivision {
     mesh.polygon_begin.push_back(0);
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
       if (!bounded_[f]) continue;
-      for (const std::uint32_t v : face_nodes(f)) mesh.polygon_nodes.push_back(number[v]);
+      const std::size_t first = mesh.polygon_nodes.size();
+      append_face_nodes(f, mesh.polygon_nodes);
+      for (std::size_t i = first; i < mesh.polygon_nodes.size(); ++i)
+        mesh.polygon_nodes[i] = number[mesh.polygon_nodes[i]];
       mesh.polygon_begin.push_back(static_cast<std::uint32_t>(mesh.polygon_nodes.size()));
     }
     mesh.repairs = repairs_;
