@@ -143,45 +143,43 @@ class Subdivision {
     double typical = 0;
     if (!order.empty()) typical = std::sqrt(priority[order.size() / 2].len2);
     const EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
-    // Each cell lists the edges through it in priority order, in one flat array: an edge need
-    // only be checked against the kept edges before it, and a cell's scan stops at itself.
-    std::vector<std::uint32_t> begin(grid.cell_count() + 1, 0);
-    for (const std::uint32_t e : order)
-      grid.for_each_cell(xy_[edges_[e].a], xy_[edges_[e].b],
-                         [&](std::size_t cell) { ++begin[cell + 1]; });
-    std::partial_sum(begin.begin(), begin.end(), begin.begin());
-    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1), listed(begin.back());
+    // Only kept edges enter the grid, in priority order, so an edge is checked against the kept
+    // edges before it and nothing else. A cell's edges are a list threaded through `entries`
+    // (edge rank, next entry), from head[cell].
+    std::vector<std::uint32_t> head(grid.cell_count(), none);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;
+    std::vector<std::size_t> cells;
     std::vector<std::array<Vec<2>, 2>> ends(order.size());
     std::vector<Box<2>> boxes(order.size());
-    for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
-      const MeshEdge& e = edges_[order[rank]];
-      ends[rank] = {xy_[e.a], xy_[e.b]};
-      boxes[rank] = {xy_[e.a].cwiseMin(xy_[e.b]), xy_[e.a].cwiseMax(xy_[e.b])};
-      grid.for_each_cell(xy_[e.a], xy_[e.b],
-                         [&](std::size_t cell) { listed[fill[cell]++] = rank; });
-    }
-    std::vector<char> kept(order.size(), 0);
     alive_.assign(edges_.size(), 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
-      const Vec<2>& a = ends[rank][0];
-      const Vec<2>& b = ends[rank][1];
-      const Box<2>& box = boxes[rank];
+      const MeshEdge& e = edges_[order[rank]];
+      const Vec<2>& a = xy_[e.a];
+      const Vec<2>& b = xy_[e.b];
+      ends[rank] = {a, b};
+      const Box<2> box{a.cwiseMin(b), a.cwiseMax(b)};
+      boxes[rank] = box;
+      cells.clear();
+      grid.for_each_cell(a, b, [&](std::size_t cell) { cells.push_back(cell); });
       bool clash = false;
-      // Most pairs in a cell have disjoint boxes, decided here before the exact test.
-      grid.for_each_cell(a, b, [&](std::size_t cell) {
-        for (std::uint32_t i = begin[cell]; !clash && listed[i] != rank; ++i) {
-          const std::uint32_t f = listed[i];
+      for (std::size_t k = 0; k < cells.size() && !clash; ++k) {
+        for (std::uint32_t i = head[cells[k]]; i != none && !clash; i = entries[i].second) {
+          const std::uint32_t f = entries[i].first;
+          // Most pairs in a cell have disjoint boxes, decided here before the exact test.
           const bool apart = (box.hi.array() < boxes[f].lo.array()).any() ||
                              (boxes[f].hi.array() < box.lo.array()).any();
-          clash = kept[f] && !apart && segments_conflict(a, b, ends[f][0], ends[f][1]);
+          clash = !apart && segments_conflict(a, b, ends[f][0], ends[f][1]);
         }
-      });
+      }
       if (clash) {
         ++repairs_.crossing;
         continue;
       }
-      kept[rank] = 1;
       alive_[order[rank]] = 1;
+      for (const std::size_t cell : cells) {
+        entries.push_back({rank, head[cell]});
+        head[cell] = static_cast<std::uint32_t>(entries.size() - 1);
+      }
     }
   }
 
