@@ -70,29 +70,43 @@ void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
   assert(!candidates.empty());
   const Node<D>& node = field_.tree().node(leaf);
   for (int i = 0; i < D; ++i) field_.tree().sub_edges(node, i, parts_, edges_[i].data());
-  const double inf = std::numeric_limits<double>::infinity();
-  std::fill(corner2_.begin(), corner2_.end(), inf);
-  std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
   // The grids' rows are a few values long: with their length known statically they unroll.
   switch (parts_) {
     case 1:
-      running_minima<1>(candidates);
+      evaluate<1>(candidates);
       break;
     case 2:
-      running_minima<2>(candidates);
+      evaluate<2>(candidates);
       break;
     case 3:
-      running_minima<3>(candidates);
+      evaluate<3>(candidates);
       break;
     case 5:
-      running_minima<5>(candidates);
+      evaluate<5>(candidates);
       break;
     default:
-      running_minima<0>(candidates);
+      evaluate<0>(candidates);
       break;
   }
+}
+
+template <int D>
+template <int N>
+void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
+  constexpr int corners_per_axis = N > 0 ? N + 1 : 0;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::fill(corner2_.begin(), corner2_.end(), inf);
+  std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
   const PointSet<D>& points = field_.points();
-  const double* corner2 = corner2_.data();
+  double* corner2 = corner2_.data();
+  double* sub_min2 = sub_min2_.data();
+  for (const PointId p : candidates) {
+    axis_terms<N>(points[p]);
+    for_each_grid_sum<D, corners_per_axis>(
+        corner_axis_, parts_ + 1, [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
+    for_each_grid_sum<D, N>(sub_axis_, parts_,
+                            [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
+  }
   // A corner's object is that of the first candidate at its minimum, as a running minimum
   // would keep it; found in a second pass, and only where the candidates' objects differ.
   const std::uint32_t first = points.object(candidates.front());
@@ -102,28 +116,13 @@ void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
     return;
   std::fill(corner_found_.begin(), corner_found_.end(), 0);
   for (const PointId p : candidates) {
-    axis_terms<0>(points[p]);
+    axis_terms<N>(points[p]);
     const std::uint32_t object = points.object(p);
-    for_each_grid_sum<D>(corner_axis_, parts_ + 1, [&](int k, double d2) {
+    for_each_grid_sum<D, corners_per_axis>(corner_axis_, parts_ + 1, [&](int k, double d2) {
       if (corner_found_[k] || d2 != corner2[k]) return;
       corner_found_[k] = 1;
       corner_object_[k] = object;
     });
-  }
-}
-
-template <int D>
-template <int N>
-void LeafSampler<D>::running_minima(std::span<const PointId> candidates) {
-  constexpr int corners_per_axis = N > 0 ? N + 1 : 0;
-  double* corner2 = corner2_.data();
-  double* sub_min2 = sub_min2_.data();
-  for (const PointId p : candidates) {
-    axis_terms<N>(field_.points()[p]);
-    for_each_grid_sum<D, corners_per_axis>(
-        corner_axis_, parts_ + 1, [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
-    for_each_grid_sum<D, N>(sub_axis_, parts_,
-                            [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
   }
 }
 

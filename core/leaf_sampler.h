@@ -38,10 +38,9 @@ class LeafSampler {
 
  private:
   int corner(const std::array<int, D>& c) const;
-  /// The sub-boxes' minima and the corners' values over the candidates, for N parts per axis
-  /// (0: parts_, not known statically).
+  /// sample() for N parts per axis (0: parts_, not known statically).
   template <int N>
-  void running_minima(std::span<const PointId> candidates);
+  void evaluate(std::span<const PointId> candidates);
   /// One candidate's squared distances to the sub-box edges along each axis and to the sub-box
   /// ranges, into corner_axis_ and sub_axis_, for N parts per axis (0: parts_).
   template <int N>
