@@ -1,6 +1,7 @@
 /// @file
 /// Every leaf's neighbours at once, in flat arrays: the graph that flood fills, connectivity and
-/// local-maximum tests walk many times over, found once by the exact integer walks of neighbours.h.
+/// local-maximum tests walk many times over, found once by the exact integer walks of neighbours.h:
+/// over the touching leaf pairs for all neighbours, a descent per face for some leaves' faces.
 #pragma once
 
 #include <algorithm>
