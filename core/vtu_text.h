@@ -5,16 +5,15 @@
 
 #include <array>
 #include <cstdint>
-#include <ostream>
 #include <span>
 
-#include "core/text_fields.h"
+#include "core/text_out.h"
 #include "core/types.h"
 
 namespace cdf {
 
 /// Up to the point data (which the caller may write next, inside <PointData>).
-inline void begin_unstructured_grid(std::size_t points, std::size_t cells, std::ostream& out) {
+inline void begin_unstructured_grid(std::size_t points, std::size_t cells, TextOut& out) {
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
          "<UnstructuredGrid>\n<Piece NumberOfPoints=\""
@@ -23,7 +22,7 @@ inline void begin_unstructured_grid(std::size_t points, std::size_t cells, std::
 
 /// The Points section: x y z per point, z = 0 in the plane; reals read back exactly.
 template <int D>
-void write_vtu_points(std::span<const Vec<D>> points, std::ostream& out) {
+void write_vtu_points(std::span<const Vec<D>> points, TextOut& out) {
   out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const Vec<D>& x : points) {
     out << real_text(x[0]) << ' ' << real_text(x[1]) << ' ';
@@ -40,7 +39,7 @@ void write_vtu_points(std::span<const Vec<D>> points, std::ostream& out) {
 /// point order `order` (VTK's own orientation conventions).
 template <std::size_t N>
 void write_uniform_cells(std::span<const std::array<std::uint32_t, N>> cells, int type,
-                         const std::array<int, N>& order, std::ostream& out) {
+                         const std::array<int, N>& order, TextOut& out) {
   out << "<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (const auto& c : cells) {
     for (std::size_t k = 0; k < N; ++k) out << c[order[k]] << (k + 1 < N ? ' ' : '\n');
@@ -52,7 +51,7 @@ void write_uniform_cells(std::span<const std::array<std::uint32_t, N>> cells, in
   out << "</DataArray>\n</Cells>\n";
 }
 
-inline void end_unstructured_grid(std::ostream& out) {
+inline void end_unstructured_grid(TextOut& out) {
   out << "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 

@@ -6,22 +6,26 @@
 
 #include "core/robust_predicates.h"
 #include "core/text_fields.h"
+#include "core/text_out.h"
 #include "core/vtu_text.h"
 
 namespace cdf {
-void write_nodes_csv(const PolygonMesh& mesh, std::ostream& out) {
+void write_nodes_csv(const PolygonMesh& mesh, std::ostream& stream) {
+  TextOut out(stream);
   out << "x,y,level\n";
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
     out << real_text(mesh.nodes[n].x()) << ',' << real_text(mesh.nodes[n].y()) << ','
         << mesh.levels[n] << '\n';
 }
 
-void write_edges_csv(const PolygonMesh& mesh, std::ostream& out) {
+void write_edges_csv(const PolygonMesh& mesh, std::ostream& stream) {
+  TextOut out(stream);
   out << "i,j\n";
   for (const MeshEdge& e : mesh.edges) out << e.a << ',' << e.b << '\n';
 }
 
-void write_polygons_csv(const PolygonMesh& mesh, std::ostream& out) {
+void write_polygons_csv(const PolygonMesh& mesh, std::ostream& stream) {
+  TextOut out(stream);
   out << "n,nodes\n";
   for (std::size_t p = 0; p < mesh.polygon_count(); ++p) {
     const std::uint32_t b = mesh.polygon_begin[p], e = mesh.polygon_begin[p + 1];
@@ -32,7 +36,8 @@ void write_polygons_csv(const PolygonMesh& mesh, std::ostream& out) {
 }
 
 void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distance,
-                    std::ostream& out) {
+                    std::ostream& stream) {
+  TextOut out(stream);
   begin_unstructured_grid(mesh.nodes.size(), mesh.polygon_count(), out);
   out << "<PointData Scalars=\"level\">\n"
          "<DataArray type=\"Int32\" Name=\"level\" format=\"ascii\">\n";
@@ -83,7 +88,8 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
   out.push_back({ring[0], ring[1], ring[2]});
 }
 
-void write_mesh_msh(const PolygonMesh& mesh, std::ostream& out) {
+void write_mesh_msh(const PolygonMesh& mesh, std::ostream& stream) {
+  TextOut out(stream);
   int outermost = 0;
   for (const int level : mesh.levels) outermost = std::max(outermost, level);
   std::vector<std::array<std::uint32_t, 2>> surface, outer;

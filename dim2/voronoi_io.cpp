@@ -12,7 +12,8 @@ namespace cdf {
 
 void write_triangles_vtu(std::span<const Vec<2>> sites,
                          std::span<const std::array<std::uint32_t, 3>> triangles,
-                         std::ostream& out) {
+                         std::ostream& stream) {
+  TextOut out(stream);
   begin_unstructured_grid(sites.size(), triangles.size(), out);
   write_vtu_points<2>(sites, out);
   write_uniform_cells<3>(triangles, 5, {0, 1, 2}, out);  // VTK_TRIANGLE

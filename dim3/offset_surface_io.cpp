@@ -1,18 +1,21 @@
 #include "dim3/offset_surface_io.h"
 
 #include "core/text_fields.h"
+#include "core/text_out.h"
 #include "core/vtu_text.h"
 
 namespace cdf {
 
-void write_offset_nodes_csv(const OffsetSurfaces& s, std::ostream& out) {
+void write_offset_nodes_csv(const OffsetSurfaces& s, std::ostream& stream) {
+  TextOut out(stream);
   out << "x,y,z,level\n";
   for (std::size_t n = 0; n < s.nodes.size(); ++n)
     out << real_text(s.nodes[n][0]) << ',' << real_text(s.nodes[n][1]) << ','
         << real_text(s.nodes[n][2]) << ',' << s.level[n] << '\n';
 }
 
-void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& out) {
+void write_offset_surfaces_vtu(const OffsetSurfaces& s, std::ostream& stream) {
+  TextOut out(stream);
   const std::size_t nodes = s.nodes.size(), lines = s.edges.size();
   begin_unstructured_grid(nodes, nodes + lines, out);
   out << "<PointData Scalars=\"level\">\n"

@@ -6,7 +6,8 @@ namespace cdf {
 
 void write_tetrahedra_vtu(std::span<const Vec<3>> sites,
                           std::span<const std::array<std::uint32_t, 4>> tetrahedra,
-                          std::ostream& out) {
+                          std::ostream& stream) {
+  TextOut out(stream);
   begin_unstructured_grid(sites.size(), tetrahedra.size(), out);
   write_vtu_points<3>(sites, out);
   // VTK_TETRA (10) has the fourth point on the right-hand normal of the first three, the
