@@ -9,7 +9,6 @@
 #include <numeric>
 #include <span>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 #include "core/neighbours.h"
@@ -26,21 +25,27 @@ class LeafAdjacency {
 
   /// Every leaf's face and corner neighbours, from one walk over the touching pairs.
   explicit LeafAdjacency(const Tree<D>& tree)
-      : leaves_(tree.leaves()), dense_(tree.size(), none), begin_(leaves_.size() + 1, 0) {
-    for (std::uint32_t i = 0; i < leaves_.size(); ++i) dense_[index(leaves_[i])] = i;
-    std::vector<std::pair<std::uint32_t, Neighbour>> pairs;
+      : leaves_(tree.leaves()),
+        dense_(dense_numbers(tree, leaves_)),
+        begin_(leaves_.size() + 1, 0) {
+    struct Pair {
+      std::uint32_t a, b;
+      Contact contact;
+    };
+    std::vector<Pair> pairs;
     for_each_touching_pair<D>(tree, [&](NodeId a, NodeId b) {
-      const Contact c = contact(tree, a, b);
       const std::uint32_t da = dense_[index(a)], db = dense_[index(b)];
-      pairs.push_back({da, {db, c}});
-      pairs.push_back({db, {da, c}});
+      pairs.push_back({da, db, contact(tree, a, b)});
       ++begin_[da + 1];
       ++begin_[db + 1];
     });
     std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
-    list_.resize(pairs.size());
+    list_.resize(begin_.back());
     std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
-    for (const auto& [leaf, n] : pairs) list_[fill[leaf]++] = n;
+    for (const Pair& p : pairs) {
+      list_[fill[p.a]++] = {p.b, p.contact};
+      list_[fill[p.b]++] = {p.a, p.contact};
+    }
     // In Morton order, as the walk of neighbours() lists them.
     for (std::uint32_t i = 0; i < leaves_.size(); ++i)
       std::sort(list_.begin() + begin_[i], list_.begin() + begin_[i + 1],
@@ -51,8 +56,7 @@ class LeafAdjacency {
   /// the others get none): walks that need a few leaves' faces skip most of the work.
   template <class Wanted>
   LeafAdjacency(const Tree<D>& tree, Neighbourhood kind, const Wanted& wanted)
-      : leaves_(tree.leaves()), dense_(tree.size(), none), begin_{0} {
-    for (std::uint32_t i = 0; i < leaves_.size(); ++i) dense_[index(leaves_[i])] = i;
+      : leaves_(tree.leaves()), dense_(dense_numbers(tree, leaves_)), begin_{0} {
     std::vector<NodeId> found;
     for (const NodeId leaf : leaves_) {
       found.clear();
@@ -77,6 +81,14 @@ class LeafAdjacency {
   }
 
  private:
+  /// Per tree node, the leaf's position in `leaves`, `none` for an internal node.
+  static std::vector<std::uint32_t> dense_numbers(const Tree<D>& tree,
+                                                  const std::vector<NodeId>& leaves) {
+    std::vector<std::uint32_t> dense(tree.size(), none);
+    for (std::uint32_t i = 0; i < leaves.size(); ++i) dense[index(leaves[i])] = i;
+    return dense;
+  }
+
   std::vector<NodeId> leaves_;
   std::vector<std::uint32_t> dense_;
   std::vector<std::uint32_t> begin_;

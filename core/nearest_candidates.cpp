@@ -34,15 +34,15 @@ void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>&
     // axis, added in axis order as dist2 adds them.
     const Vec<D>& x = points[p];
     const Eigen::Array2d first = (Eigen::Array2d(box.lo[0], box.hi[0]) - x[0]).square();
-    std::array<std::array<double, 2>, D> face2;
+    std::array<std::array<double, 2>, D - 1> rest;  // axes 1 to D - 1
     for (int i = 1; i < D; ++i) {
       const double lo = box.lo[i] - x[i], hi = box.hi[i] - x[i];
-      face2[i] = {lo * lo, hi * hi};
+      rest[i - 1] = {lo * lo, hi * hi};
     }
     bool nearer = false;
     for (int j = 0; j < pairs; ++j) {
       Eigen::Array2d d2 = first;
-      for (int i = 1; i < D; ++i) d2 += face2[i][(j >> (i - 1)) & 1];
+      for (int i = 1; i < D; ++i) d2 += rest[i - 1][(j >> (i - 1)) & 1];
       nearer |= (d2 <= to_q[j]).any();
     }
     if (nearer) out.push_back(p);
