@@ -15,7 +15,6 @@ CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, 
   best_.resize(boxes);
   edges_.resize(std::size_t(D) * (parts_ + 1));
   terms_.resize(std::size_t(D) * parts_);
-  grid_best_.resize(boxes << D);
   grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
 }
 
@@ -135,36 +134,85 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
   // before squaring (e - p is -(p - e) exactly); sums over the axes run in axis order.
   PerChild best = PerChild::Constant(std::numeric_limits<double>::infinity());
   // From three parts per axis on, most sub-boxes need not be computed (see pruned_bounds); that
-  // needs each child's loose bound and its minimiser, which cost more than they save below.
-  const bool pruned = N != 1 && n >= 3;
+  // needs each child's loose bound and its minimiser, which cost more than they save for two.
+  constexpr bool pruned = N == 0 || N >= 3;
+  // With two parts the parent's 4^D-box grid is filled in this pass, a candidate at a time:
+  // one row of the grid per (j1[, j2]), so every step is a fixed-size array operation.
+  constexpr bool grid = N == 2;
+  constexpr int grid_parts = grid ? 2 * N : 1;
+  using GridRow = Eigen::Array<double, grid_parts, 1>;
+  using Grid = Eigen::Array<double, grid_parts, D == 2 ? grid_parts : grid_parts * grid_parts>;
+  std::array<GridRow, D> part_lo, part_hi;
+  if constexpr (grid) {
+    for (int i = 0; i < D; ++i) {
+      for (int j = 0; j < m; ++j) {
+        part_lo[i][j] = edge(i, j);
+        part_hi[i][j] = edge(i, j + 1);
+      }
+    }
+  }
+  Grid sub = Grid::Constant(std::numeric_limits<double>::infinity());
+  // Locals, not members: the stores into halves_ would make the compiler reload members.
+  std::array<Eigen::Array2d, D> low_ends, high_ends;  // per axis: both halves' lower, upper ends
+  for (int i = 0; i < D; ++i) {
+    low_ends[i] = Eigen::Array2d(edge(i, 0), edge(i, n));
+    high_ends[i] = Eigen::Array2d(edge(i, n), edge(i, m));
+  }
+  const std::span<const Vec<D>> coords = points_.coords();
+  double* const halves_of = halves_.data();
+  std::array<PointId, children> seeds{};
   for (std::size_t r = 0; r < k; ++r) {
-    const Vec<D>& p = points_[in[r]];
+    const PointId id = in[r];
+    const Vec<D>& p = coords[index(id)];
     std::array<Eigen::Array2d, D> term;
     for (int i = 0; i < D; ++i) {
       // p's offsets from the lower and the upper end of either half of the parent.
-      const Eigen::Array2d lower(p[i] - edge(i, 0), p[i] - edge(i, n));
-      const Eigen::Array2d upper(p[i] - edge(i, n), p[i] - edge(i, m));
-      Eigen::Map<Eigen::Array2d> half(&halves_[halves * r + std::size_t{2} * i]);
+      const Eigen::Array2d lower = p[i] - low_ends[i], upper = p[i] - high_ends[i];
+      Eigen::Map<Eigen::Array2d> half(halves_of + halves * r + std::size_t{2} * i);
       half = (-lower).max(0.0).max(upper).square();
       if (N == 1 || pruned) term[i] = lower.max(-upper).square();
     }
-    if (N != 1 && !pruned) continue;
+    if constexpr (grid) {
+      // Sub-box (j0, j1[, j2]) of the grid: its farthest-corner distance summed in axis order.
+      std::array<GridRow, D> far;
+      for (int i = 0; i < D; ++i) far[i] = (p[i] - part_lo[i]).max(part_hi[i] - p[i]).square();
+      for (int j1 = 0; j1 < m; ++j1) {
+        const GridRow two = far[0] + far[1][j1];
+        if constexpr (D == 2)
+          sub.col(j1) = sub.col(j1).min(two);
+        else
+          for (int j2 = 0; j2 < m; ++j2)
+            sub.col(j1 + m * j2) = sub.col(j1 + m * j2).min(two + far[2][j2]);
+      }
+      continue;
+    }
     // The loose bound of child c is its own farthest-corner distance: children 2q and
     // 2q + 1 differ along the first axis only.
     for (int q = 0; q < children / 2; ++q) {
       Eigen::Array2d sum = term[0] + term[1][q & 1];
       if constexpr (D == 3) sum += term[2][q >> 1];
-      if (pruned)
+      // The first minimiser, selected without a branch (a new minimum is hard to predict).
+      if constexpr (pruned)
         for (int l = 0; l < 2; ++l)
-          if (sum[l] < best[2 * q + l]) seeds_[2 * q + l] = in[r];
+          seeds[2 * q + l] = sum[l] < best[2 * q + l] ? id : seeds[2 * q + l];
       best.template segment<2>(2 * q) = best.template segment<2>(2 * q).min(sum);
     }
   }
+  seeds_ = seeds;
   PerChild dmax2;
   if constexpr (N == 1) {
     dmax2 = best;
+  } else if constexpr (grid) {
+    // Child c's sub-boxes are the block of the grid on its side of each axis.
+    for (int c = 0; c < children; ++c) {
+      const int o0 = (c & 1) * N, o1 = (c >> 1 & 1) * N, o2 = D == 3 ? (c >> 2 & 1) * N : 0;
+      double b = 0;
+      for (int j2 = 0; j2 < (D == 3 ? N : 1); ++j2)
+        b = std::max(b, sub.template block<N, N>(o0, o1 + m * (o2 + j2)).maxCoeff());
+      dmax2[c] = b;
+    }
   } else {
-    const std::array<double, children> bounds = pruned ? pruned_bounds(in, n) : grid_bounds(in, n);
+    const std::array<double, children> bounds = pruned_bounds(in, n);
     for (int c = 0; c < children; ++c) dmax2[c] = bounds[c];
   }
   PerChild limit;
@@ -221,46 +269,13 @@ void CellEvaluator<D>::grid_column(int i, int j, int n, Eigen::Index k) {
 }
 
 template <int D>
-std::array<double, Dim<D>::children> CellEvaluator<D>::grid_bounds(std::span<const PointId> in,
-                                                                   int n) {
-  const int m = 2 * n;
-  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
-  grid_coordinates(in, n);
-  for (int i = 0; i < D; ++i)
-    for (int j = 0; j < m; ++j) grid_column(i, j, n, k);
-  auto term = [&](int i, int j) { return columns_.col(D + i * m + j).head(k); };
-  double* best = grid_best_.data();
-  if constexpr (D == 2) {
-    for (int j1 = 0; j1 < m; ++j1)
-      for (int j0 = 0; j0 < m; ++j0) best[j0 + m * j1] = (term(0, j0) + term(1, j1)).minCoeff();
-  } else {
-    for (int j2 = 0; j2 < m; ++j2)
-      for (int j1 = 0; j1 < m; ++j1)
-        for (int j0 = 0; j0 < m; ++j0)
-          best[j0 + m * (j1 + m * j2)] = (term(0, j0) + term(1, j1) + term(2, j2)).minCoeff();
-  }
-  std::array<double, Dim<D>::children> dmax2;
-  for (int c = 0; c < Dim<D>::children; ++c) {
-    // Child c's sub-boxes are the block of the 2N grid on its side of each axis.
-    double b = 0;
-    const int o0 = (c & 1) * n, o1 = (c >> 1 & 1) * n, o2 = D == 3 ? (c >> 2 & 1) * n : 0;
-    for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
-      for (int j1 = 0; j1 < n; ++j1)
-        for (int j0 = 0; j0 < n; ++j0)
-          b = std::max(b, best[(o0 + j0) + m * ((o1 + j1) + m * (o2 + j2))]);
-    dmax2[c] = b;
-  }
-  return dmax2;
-}
-
-template <int D>
 std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<const PointId> in,
                                                                      int n) {
   const int m = 2 * n;
   const Eigen::Index k = static_cast<Eigen::Index>(in.size());
   grid_coordinates(in, n);
   // Only the columns of the sub-boxes computed exactly are filled, when first needed.
-  std::array<bool, D * 2 * max_subsamples> filled{};
+  std::array<bool, std::size_t{D} * 2 * max_subsamples> filled{};
   auto term = [&](int i, int j) {
     if (!filled[i * m + j]) {
       grid_column(i, j, n, k);

@@ -109,9 +109,6 @@ class CellEvaluator {
   template <int N>
   void children(const Node<D>& parent, std::span<const PointId> in, ChildLists<D>& out,
                 std::array<CellBounds, Dim<D>::children>& bounds);
-  /// The children's dmax2 for n parts per axis, from every sub-box of the parent's grid of 2n
-  /// parts per axis (edges in grid_edges_, bounds in grid_best_).
-  std::array<double, Dim<D>::children> grid_bounds(std::span<const PointId> in, int n);
   /// The children's dmax2 for n parts per axis, skipping the sub-boxes that cannot raise a
   /// child's maximum (upper bounds from each child's loose-bound minimiser, seeds_).
   std::array<double, Dim<D>::children> pruned_bounds(std::span<const PointId> in, int n);
@@ -128,10 +125,9 @@ class CellEvaluator {
   /// per sub-box: the smallest farthest-corner distance so far (pruned_bounds: the upper bounds
   /// of the sub-boxes not yet computed)
   std::vector<double> best_;
-  std::vector<double> edges_;      ///< D rows of parts_ + 1 sub-box edges
-  std::vector<double> terms_;      ///< D rows of parts_ per-axis farthest-end distances
-  std::vector<double> grid_best_;  ///< best_ and edges_ of the parent's 2N-part grid
-  std::vector<double> grid_edges_;
+  std::vector<double> edges_;       ///< D rows of parts_ + 1 sub-box edges
+  std::vector<double> terms_;       ///< D rows of parts_ per-axis farthest-end distances
+  std::vector<double> grid_edges_;  ///< edges_ of the parent's 2N-part grid
   std::array<PointId, Dim<D>::children> seeds_;  ///< per child: its loose bound's minimiser
   std::vector<double> halves_;  ///< per candidate and axis: mind2 to the lower and upper half
   Eigen::ArrayXXd columns_;     ///< per candidate: coordinates and per-axis terms of the grid
