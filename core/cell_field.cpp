@@ -315,8 +315,13 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<c
     double largest = 0;
     for (;;) {
       int top = 0;
-      for (int b = 1; b < boxes; ++b) top = best_[b] > best_[top] ? b : top;
-      if (!(best_[top] > largest)) break;
+      double top_bound = best_[0];
+      for (int b = 1; b < boxes; ++b) {  // branch-free: the running maximum is unpredictable
+        const bool higher = best_[b] > top_bound;
+        top = higher ? b : top;
+        top_bound = higher ? best_[b] : top_bound;
+      }
+      if (!(top_bound > largest)) break;
       best_[top] = -std::numeric_limits<double>::infinity();
       const int j0 = offset[0] + top % n, j1 = offset[1] + top / n % n;
       double exact;
