@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "core/disjoint_sets.h"
+#include "core/radix_sort.h"
 #include "core/robust_predicates.h"
 #include "dim2/edge_grid.h"
 
@@ -79,22 +80,24 @@ class Subdivision {
   /// Nodes at equal coordinates become one, the lowest level (merged last) representing them;
   /// duplicate edges keep their strongest kind.
   void merge_coincident() {
-    // The sort keys side by side, not behind indices: the sort reads them many times.
-    struct Key {
-      double x, y;
-      int rank;
-      std::uint32_t node;
-    };
-    std::vector<Key> order(xy_.size());
+    // By x, then y, then level (merged nodes last), then number: stable passes from the last.
+    std::vector<std::uint32_t> order(xy_.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::vector<std::uint64_t> key(xy_.size());
+    int after_levels = 1;
+    for (const int level : level_) after_levels = std::max(after_levels, level + 1);
     for (std::uint32_t n = 0; n < xy_.size(); ++n)
-      order[n] = {xy_[n].x(), xy_[n].y(), level_[n] == merged_level ? INT32_MAX : level_[n], n};
-    std::sort(order.begin(), order.end(), [](const Key& u, const Key& v) {
-      return std::tie(u.x, u.y, u.rank, u.node) < std::tie(v.x, v.y, v.rank, v.node);
-    });
+      key[n] = std::uint64_t(level_[n] == merged_level ? after_levels : level_[n]);
+    stable_sort_by(order, key);
+    for (int axis : {1, 0}) {
+      for (std::uint32_t n = 0; n < xy_.size(); ++n) key[n] = order_key(xy_[n][axis]);
+      stable_sort_by(order, key);
+    }
     std::vector<std::uint32_t> to(xy_.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
-      const bool same = i > 0 && order[i].x == order[i - 1].x && order[i].y == order[i - 1].y;
-      to[order[i].node] = same ? to[order[i - 1].node] : order[i].node;
+      const std::uint32_t n = order[i];
+      const bool same = i > 0 && xy_[n] == xy_[order[i - 1]];
+      to[n] = same ? to[order[i - 1]] : n;
       if (same) ++repairs_.coincident;
     }
     representative_.resize(xy_.size());
@@ -127,21 +130,16 @@ class Subdivision {
 
   /// Keeps each edge, strongest kind and then shortest first, unless it conflicts with one kept.
   void drop_crossings() {
-    struct Priority {
-      EdgeKind kind;
-      double len2;
-      std::uint32_t edge;
-    };
-    std::vector<Priority> priority(edges_.size());
-    for (std::uint32_t e = 0; e < edges_.size(); ++e)
-      priority[e] = {edges_[e].kind, length2(edges_[e]), e};
-    std::sort(priority.begin(), priority.end(), [](const Priority& e, const Priority& f) {
-      return std::tie(e.kind, e.len2, e.edge) < std::tie(f.kind, f.len2, f.edge);
-    });
+    // By kind, then length, then number: stable passes by length and then by kind.
     std::vector<std::uint32_t> order(edges_.size());
-    for (std::size_t r = 0; r < order.size(); ++r) order[r] = priority[r].edge;
+    std::iota(order.begin(), order.end(), 0u);
+    std::vector<std::uint64_t> key(edges_.size());
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = order_key(length2(edges_[e]));
+    stable_sort_by(order, key);
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = std::uint64_t(edges_[e].kind);
+    stable_sort_by(order, key);
     double typical = 0;
-    if (!order.empty()) typical = std::sqrt(priority[order.size() / 2].len2);
+    if (!order.empty()) typical = std::sqrt(length2(edges_[order[order.size() / 2]]));
     const EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
     // Only kept edges enter the grid, in priority order, so an edge is checked against the kept
     // edges before it and nothing else. A cell's edges are a list threaded through `entries`
