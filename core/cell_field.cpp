@@ -170,7 +170,7 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
       const Eigen::Array2d lower = p[i] - low_ends[i], upper = p[i] - high_ends[i];
       Eigen::Map<Eigen::Array2d> half(halves_of + halves * r + std::size_t{2} * i);
       half = (-lower).max(0.0).max(upper).square();
-      if (N == 1 || pruned) term[i] = lower.max(-upper).square();
+      if constexpr (!grid) term[i] = lower.max(-upper).square();
     }
     if constexpr (grid) {
       // Sub-box (j0, j1[, j2]) of the grid: its farthest-corner distance summed in axis order.
@@ -198,7 +198,7 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
       best.template segment<2>(2 * q) = best.template segment<2>(2 * q).min(sum);
     }
   }
-  seeds_ = seeds;
+  if constexpr (pruned) seeds_ = seeds;
   PerChild dmax2;
   if constexpr (N == 1) {
     dmax2 = best;
