@@ -57,11 +57,25 @@ void for_each_leaf_meeting(const Tree<D>& tree, const std::array<std::uint64_t, 
 
 /// Appends to `out` the leaves sharing a face with `leaf`: across each face, a descent to the
 /// cell of its size there, which is a leaf no smaller (the one neighbour) or holds the smaller
-/// leaves along that face. Some depth's steps per face, not a walk over the whole closed box.
+/// leaves along that face. A few steps per face, not a walk over the whole closed box.
 template <int D>
 void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out) {
   const Node<D>& nd = tree.node(leaf);
   const std::uint64_t side = Tree<D>::cells(nd.level), full = Tree<D>::cells(0);
+  // The leaf's ancestors, root first. The descent to the cell across a face passes through
+  // every ancestor whose box holds that cell, so it starts from the deepest: mostly the parent
+  // or the grandparent, a step or two instead of the whole depth per face.
+  NodeId path[Tree<D>::max_depth + 1];
+  int depth = 0;
+  for (NodeId n = Tree<D>::root(); n != leaf;) {
+    path[depth++] = n;
+    const Node<D>& at = tree.node(n);
+    const std::uint64_t half = Tree<D>::cells(at.level + 1);
+    int k = 0;
+    for (int i = 0; i < D; ++i)
+      if (nd.anchor[i] >= at.anchor[i] + half) k |= 1 << i;
+    n = tree.child(n, k);
+  }
   NodeId stack[Tree<D>::max_depth * Dim<D>::children + 1];
   for (int axis = 0; axis < D; ++axis) {
     for (const bool upper : {false, true}) {
@@ -69,7 +83,16 @@ void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out)
       std::array<std::uint64_t, D> target;
       for (int i = 0; i < D; ++i) target[i] = nd.anchor[i];
       target[axis] = upper ? target[axis] + side : target[axis] - side;
-      NodeId n = Tree<D>::root();
+      // Only the face's axis moved: an ancestor holds the target if it does along that axis.
+      int from = depth - 1;
+      while (from > 0) {
+        const Node<D>& a = tree.node(path[from]);
+        if (target[axis] >= a.anchor[axis] &&
+            target[axis] < a.anchor[axis] + Tree<D>::cells(a.level))
+          break;
+        --from;
+      }
+      NodeId n = path[from];
       while (!tree.is_leaf(n) && tree.node(n).level < nd.level) {
         const Node<D>& at = tree.node(n);
         const std::uint64_t half = Tree<D>::cells(at.level + 1);
