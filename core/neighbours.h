@@ -55,6 +55,17 @@ void for_each_leaf_meeting(const Tree<D>& tree, const std::array<std::uint64_t, 
   }
 }
 
+/// The child of internal node n whose box holds lattice position p (in finest cells).
+template <int D>
+NodeId child_towards(const Tree<D>& tree, NodeId n, const std::array<std::uint64_t, D>& p) {
+  const Node<D>& at = tree.node(n);
+  const std::uint64_t half = Tree<D>::cells(at.level + 1);
+  int k = 0;
+  for (int i = 0; i < D; ++i)
+    if (p[i] >= at.anchor[i] + half) k |= 1 << i;
+  return tree.child(n, k);
+}
+
 /// Appends to `out` the leaves sharing a face with `leaf`: across each face, a descent to the
 /// cell of its size there, which is a leaf no smaller (the one neighbour) or holds the smaller
 /// leaves along that face. A few steps per face, not a walk over the whole closed box.
@@ -67,21 +78,14 @@ void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out)
   // or the grandparent, a step or two instead of the whole depth per face.
   NodeId path[Tree<D>::max_depth + 1];
   int depth = 0;
-  for (NodeId n = Tree<D>::root(); n != leaf;) {
-    path[depth++] = n;
-    const Node<D>& at = tree.node(n);
-    const std::uint64_t half = Tree<D>::cells(at.level + 1);
-    int k = 0;
-    for (int i = 0; i < D; ++i)
-      if (nd.anchor[i] >= at.anchor[i] + half) k |= 1 << i;
-    n = tree.child(n, k);
-  }
+  std::array<std::uint64_t, D> own;
+  for (int i = 0; i < D; ++i) own[i] = nd.anchor[i];
+  for (NodeId n = Tree<D>::root(); n != leaf; n = child_towards<D>(tree, n, own)) path[depth++] = n;
   NodeId stack[Tree<D>::max_depth * Dim<D>::children + 1];
   for (int axis = 0; axis < D; ++axis) {
     for (const bool upper : {false, true}) {
       if (upper ? nd.anchor[axis] + side == full : nd.anchor[axis] == 0) continue;
-      std::array<std::uint64_t, D> target;
-      for (int i = 0; i < D; ++i) target[i] = nd.anchor[i];
+      std::array<std::uint64_t, D> target = own;
       target[axis] = upper ? target[axis] + side : target[axis] - side;
       // Only the face's axis moved: an ancestor holds the target if it does along that axis.
       int from = depth - 1;
@@ -93,14 +97,8 @@ void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out)
         --from;
       }
       NodeId n = path[from];
-      while (!tree.is_leaf(n) && tree.node(n).level < nd.level) {
-        const Node<D>& at = tree.node(n);
-        const std::uint64_t half = Tree<D>::cells(at.level + 1);
-        int k = 0;
-        for (int i = 0; i < D; ++i)
-          if (target[i] >= at.anchor[i] + half) k |= 1 << i;
-        n = tree.child(n, k);
-      }
+      while (!tree.is_leaf(n) && tree.node(n).level < nd.level)
+        n = child_towards<D>(tree, n, target);
       // Below the cell across the face, the children on the face's side: bit `axis` clear when
       // the face is the leaf's upper one.
       int top = 0;
