@@ -63,7 +63,10 @@ class LeafAdjacency {
       bool want = true;
       if constexpr (!std::is_null_pointer_v<Wanted>) want = wanted(leaf);
       if (want) neighbours(tree, leaf, kind, found);
-      for (const NodeId m : found) list_.push_back({dense_[index(m)], contact(tree, leaf, m)});
+      // Face neighbours are found across faces: their contact needs no test.
+      for (const NodeId m : found)
+        list_.push_back({dense_[index(m)],
+                         kind == Neighbourhood::face ? Contact::face : contact(tree, leaf, m)});
       begin_.push_back(static_cast<std::uint32_t>(list_.size()));
     }
   }
