@@ -100,28 +100,31 @@ TYPED_TEST(NeighboursTest, AdjacencyEqualsTheWalkFromTheRoot) {
   EXPECT_TRUE(single.neighbours_of(0).empty());
 }
 
-/// The face lists of some leaves: each wanted leaf's list is its face walk, every contact a
-/// face contact (the constructor takes that from the walk, without testing it); the others get
-/// none.
-TYPED_TEST(NeighboursTest, FaceAdjacencyOfWantedLeavesEqualsTheFaceWalk) {
+/// The face lists of some leaves: each wanted leaf's list holds exactly the leaves whose boxes
+/// share a face with it by the brute-force test over all leaves, each with a face contact (the
+/// constructor takes that from the walk without testing it); the others get none.
+TYPED_TEST(NeighboursTest, FaceAdjacencyOfWantedLeavesEqualsABruteForceFaceTest) {
   constexpr int D = TypeParam::value;
   for (unsigned seed : {7u, 8u}) {
     const Tree<D> t = random_tree<D>(seed, D == 2 ? 400 : 150);
     const auto wanted = [](NodeId leaf) { return index(leaf) % 3 != 0; };
     const LeafAdjacency<D> adjacency(t, Neighbourhood::face, wanted);
-    ASSERT_EQ(adjacency.size(), t.leaves().size());
-    std::vector<NodeId> walk;
+    const auto leaves = t.leaves();
+    ASSERT_EQ(adjacency.size(), leaves.size());
     for (std::uint32_t i = 0; i < adjacency.size(); ++i) {
       const NodeId leaf = adjacency.leaf(i);
-      walk.clear();
-      if (wanted(leaf)) neighbours(t, leaf, Neighbourhood::face, walk);
-      const auto listed = adjacency.neighbours_of(i);
-      ASSERT_EQ(listed.size(), walk.size()) << "leaf " << i;
-      for (std::size_t k = 0; k < walk.size(); ++k) {
-        ASSERT_EQ(adjacency.leaf(listed[k].leaf), walk[k]) << "leaf " << i;
-        ASSERT_EQ(contact(t, leaf, walk[k]), Contact::face) << "leaf " << i;
-        ASSERT_EQ(listed[k].contact, Contact::face);
+      std::vector<NodeId> want;
+      if (wanted(leaf))
+        for (const NodeId m : leaves)
+          if (brute_contact(t.box(leaf), t.box(m)) == Contact::face) want.push_back(m);
+      std::vector<NodeId> got;
+      for (const auto& n : adjacency.neighbours_of(i)) {
+        got.push_back(adjacency.leaf(n.leaf));
+        ASSERT_EQ(n.contact, Contact::face) << "leaf " << i;
       }
+      std::sort(got.begin(), got.end());
+      std::sort(want.begin(), want.end());
+      ASSERT_EQ(got, want) << "leaf " << i;
     }
   }
 }
