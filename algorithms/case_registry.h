@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/text_fields.h"
 
 namespace cdf {
 
@@ -38,7 +39,8 @@ template <class Case>
 Case make_case(std::span<const CaseEntry<Case>> entries, const std::string& name) {
   for (const auto& e : entries)
     if (name == e.name) return e.make();
-  throw InputError("case: no case named '" + name + "' (cdfmesh case --list shows them)");
+  throw InputError("case: no case named " + quote_input(name) +
+                   " (cdfmesh case --list shows them)");
 }
 
 }  // namespace cdf

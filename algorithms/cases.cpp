@@ -4,6 +4,7 @@
 
 #include "core/errors.h"
 #include "core/random_points.h"
+#include "core/text_fields.h"
 #include "dim2/generators.h"
 
 namespace cdf {
@@ -62,7 +63,8 @@ std::vector<std::pair<std::string, std::string>> list_cases() {
 FieldCase field_case(const std::string& name) {
   for (const Entry& e : registry())
     if (name == e.name) return e.make();
-  throw InputError("case: no case named '" + name + "' (cdfmesh case --list shows them)");
+  throw InputError("case: no case named " + quote_input(name) +
+                   " (cdfmesh case --list shows them)");
 }
 
 }  // namespace cdf

@@ -9,6 +9,7 @@
 
 #include "apps/commands.h"
 #include "core/errors.h"
+#include "core/text_fields.h"
 
 #ifndef CDFMESH_VERSION
 #define CDFMESH_VERSION "unknown"
@@ -46,8 +47,8 @@ int main(int argc, char** argv) {
     if (command == "surface") return cdf::app::run_surface(args);
     if (command == "voronoi") return cdf::app::run_voronoi(args);
     if (command == "case") return cdf::app::run_case(args);
-    std::fprintf(stderr, "cdfmesh: unknown command '%s' (cdfmesh --help lists them)\n",
-                 command.c_str());
+    std::fprintf(stderr, "cdfmesh: unknown command %s (cdfmesh --help lists them)\n",
+                 cdf::quote_input(command).c_str());
     return 2;
   } catch (const cdf::InputError& e) {
     std::fprintf(stderr, "cdfmesh %s: %s\n", command.c_str(), e.what());

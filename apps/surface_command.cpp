@@ -9,6 +9,7 @@
 #include "core/levels.h"
 #include "core/point_io.h"
 #include "core/root.h"
+#include "core/text_fields.h"
 #include "dim2/image_surface.h"
 #include "dim2/poly_io.h"
 #include "dim3/offset_surfaces.h"
@@ -41,7 +42,7 @@ MergeKinds parse_merge(const std::string& text) {
     } else if (kind == "between") {
       kinds.between = true;
     } else {
-      throw InputError("--merge: expected interior, between or both, not '" + kind + "'");
+      throw InputError("--merge: expected interior, between or both, not " + quote_input(kind));
     }
     at = comma + 1;
   }

@@ -8,6 +8,7 @@
 #include "core/errors.h"
 #include "core/point_io.h"
 #include "core/root.h"
+#include "core/text_fields.h"
 #include "dim2/poly_io.h"
 
 namespace cdf::app {
@@ -41,7 +42,7 @@ int run_voronoi_3d(const po::variables_map& vm) {
   job.max_leaves = max_leaves(vm);
   const std::string method = vm.count("method") ? get(vm, "method") : "octree";
   if (method != "octree" && method != "incremental")
-    throw InputError("--method: expected octree or incremental, got '" + method + "'");
+    throw InputError("--method: expected octree or incremental, got " + quote_input(method));
   job.method = method == "octree" ? Voronoi3dMethod::octree : Voronoi3dMethod::incremental;
   const PointSet<3> points = read_points_file<3>(get(vm, "points"));
   Progress progress("voronoi");

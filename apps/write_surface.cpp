@@ -77,9 +77,9 @@ void write_surface(const OffsetSurfaces& result, const std::string& dir) {
 
 Box<2> parse_window(const std::string& text) {
   const std::vector<double> v = parse_real_list(text, "--window");
-  if (v.size() != 4) throw InputError("--window: expected X0,Y0,X1,Y1, got '" + text + "'");
+  if (v.size() != 4) throw InputError("--window: expected X0,Y0,X1,Y1, got " + quote_input(text));
   if (!(v[0] < v[2] && v[1] < v[3]))
-    throw InputError("--window: needs X0 < X1 and Y0 < Y1, got '" + text + "'");
+    throw InputError("--window: needs X0 < X1 and Y0 < Y1, got " + quote_input(text));
   return {Vec<2>(v[0], v[1]), Vec<2>(v[2], v[3])};
 }
 

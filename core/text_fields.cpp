@@ -10,6 +10,22 @@
 
 namespace cdf {
 
+std::string quote_input(std::string_view text) {
+  constexpr std::size_t shown = 40;
+  std::string out = "'";
+  for (const char c : text.substr(0, shown)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      constexpr const char* hex = "0123456789abcdef";
+      out += {'\\', 'x', hex[byte >> 4], hex[byte & 15]};
+    }
+  }
+  out += text.size() > shown ? "'..." : "'";
+  return out;
+}
+
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> out;
   std::size_t i = 0;
@@ -38,9 +54,9 @@ double parse_real(std::string_view field, const std::string& where) {
   if (!field.empty() && field.front() == '+') ++first;
   const auto [end, ec] = std::from_chars(first, field.data() + field.size(), v);
   if (ec != std::errc() || end != field.data() + field.size())
-    throw InputError(where + ": '" + std::string(field) + "' is not a number");
+    throw InputError(where + ": " + quote_input(field) + " is not a number");
   if (!std::isfinite(v))
-    throw InputError(where + ": '" + std::string(field) + "' is not a finite number");
+    throw InputError(where + ": " + quote_input(field) + " is not a finite number");
   return v;
 }
 
@@ -48,8 +64,8 @@ std::uint32_t parse_index(std::string_view field, const std::string& where) {
   std::uint32_t v = 0;
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
   if (ec != std::errc() || end != field.data() + field.size())
-    throw InputError(where + ": '" + std::string(field) +
-                     "' is not a whole number from 0 to 4294967295");
+    throw InputError(where + ": " + quote_input(field) +
+                     " is not a whole number from 0 to 4294967295");
   return v;
 }
 

@@ -11,6 +11,11 @@
 
 namespace cdf {
 
+/// Input text as an error message shows it: in single quotes, control and non-ASCII bytes as
+/// \xHH, so the message stays one printable line; cut after 40 bytes, so a runaway field (a
+/// binary file read as text) does not fill the terminal.
+std::string quote_input(std::string_view text);
+
 /// Splits at commas and white space; empty fields between separators are dropped.
 std::vector<std::string_view> split_fields(std::string_view line);
 

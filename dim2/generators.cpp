@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/text_fields.h"
 
 namespace cdf {
 
@@ -52,7 +53,7 @@ PointSet<2> sine_points(double x0, double x1, double amplitude, int n) {
 
 PointSet<2> naca4_points(const std::string& digits, int n) {
   if (digits.size() != 4 || digits.find_first_not_of("0123456789") != std::string::npos)
-    throw InputError("naca: '" + digits + "' is not four digits");
+    throw InputError("naca: " + quote_input(digits) + " is not four digits");
   const double m = (digits[0] - '0') / 100.0, p = (digits[1] - '0') / 10.0;
   const double t = std::stoi(digits.substr(2)) / 100.0;
   if (t <= 0) throw InputError("naca: zero thickness");
@@ -128,8 +129,8 @@ std::vector<Vec<2>> delaunay_sites(const std::string& kind, int n, unsigned seed
     return out;
   }
   if (kind != "uniform" && kind != "clustered" && kind != "graded")
-    throw InputError("sites: no kind '" + kind +
-                     "' (uniform, clustered, graded, pairs, circle, lattice)");
+    throw InputError("sites: no kind " + quote_input(kind) +
+                     " (uniform, clustered, graded, pairs, circle, lattice)");
   std::vector<Vec<2>> centres(5);
   for (auto& c : centres) c = {0.2 + 0.6 * u(rng), 0.2 + 0.6 * u(rng)};
   for (int k = 0; int(out.size()) < n && k < 20 * n; ++k) {

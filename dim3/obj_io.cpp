@@ -14,7 +14,7 @@ std::uint32_t face_vertex(std::string_view token, std::size_t vertices, const st
   long long i = 0;
   const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), i);
   if (error != std::errc() || end != number.data() + number.size())
-    throw InputError(where + ": '" + std::string(token) + "' is not a vertex index");
+    throw InputError(where + ": " + quote_input(token) + " is not a vertex index");
   const long long n = static_cast<long long>(vertices);
   const long long zero_based = i > 0 ? i - 1 : n + i;
   if (i == 0 || zero_based < 0 || zero_based >= n)

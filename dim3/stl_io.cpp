@@ -73,7 +73,7 @@ TriangleMesh read_ascii(const std::string& bytes, const std::string& name) {
     const std::string where = name + ":" + std::to_string(line_no);
     const std::string_view word = f[0];
     const auto expect = [&](bool ok, const char* what) {
-      if (!ok) throw InputError(where + ": '" + std::string(word) + "' where " + what);
+      if (!ok) throw InputError(where + ": " + quote_input(word) + " where " + what);
     };
     if (word == "solid") {
       expect(!in_solid, "the solid is still open");
@@ -101,7 +101,7 @@ TriangleMesh read_ascii(const std::string& bytes, const std::string& name) {
       mesh.triangles.push_back({facet[0], facet[1], facet[2]});
       in_facet = false;
     } else {
-      throw InputError(where + ": unknown STL keyword '" + std::string(word) + "'");
+      throw InputError(where + ": unknown STL keyword " + quote_input(word));
     }
   }
   if (in_facet)

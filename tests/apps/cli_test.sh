@@ -77,12 +77,14 @@ fi
 printf '0 0\n1 x\n' > "$work/unparsable.txt"
 printf '0 0\nnan 1\n' > "$work/nan.txt"
 printf '0 0\n1 inf\n' > "$work/inf.txt"
+printf '0 0\n1\v5 1\n' > "$work/control.txt"
 printf '0 0\n1 1 1 1\n' > "$work/columns.txt"
 printf '# nothing\n\n' > "$work/empty.txt"
 bad "missing file" "cannot open" $(field --points "$work/none.txt" --min-leaf 0.1)
 bad "unparsable number" "unparsable.txt:2: 'x' is not a number" $(field --points "$work/unparsable.txt" --min-leaf 0.1)
 bad "nan" "nan.txt:2: 'nan' is not a finite number" $(field --points "$work/nan.txt" --min-leaf 0.1)
 bad "inf" "inf.txt:2: 'inf' is not a finite number" $(field --points "$work/inf.txt" --min-leaf 0.1)
+bad "control character" "control.txt:2: '1\\\\x0b5' is not a number" $(field --points "$work/control.txt" --min-leaf 0.1)
 bad "column count" "columns.txt:2: 4 fields" $(field --points "$work/columns.txt" --min-leaf 0.1)
 bad "empty point set" "empty.txt: no points" $(field --points "$work/empty.txt" --min-leaf 0.1)
 bad "degenerate root" "side must be positive" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0,0)

@@ -9,6 +9,8 @@
 #include <limits>
 #include <random>
 
+#include "core/errors.h"
+
 namespace cdf::test {
 namespace {
 
@@ -16,6 +18,23 @@ std::string printf_g(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+/// Echoed input stays one short printable line: control and non-ASCII bytes escaped, long text
+/// cut.
+TEST(QuoteInput, EscapesAndCuts) {
+  EXPECT_EQ(quote_input("1.5e3"), "'1.5e3'");
+  EXPECT_EQ(quote_input(""), "''");
+  EXPECT_EQ(quote_input(std::string_view("a\nb\r\v\0c\x7f\xe9", 9)),
+            "'a\\x0ab\\x0d\\x0b\\x00c\\x7f\\xe9'");
+  EXPECT_EQ(quote_input(std::string(40, 'x')), "'" + std::string(40, 'x') + "'");
+  EXPECT_EQ(quote_input(std::string(1000, 'x')), "'" + std::string(40, 'x') + "'...");
+  try {
+    parse_real("1\f2", "points.txt:3");
+    FAIL() << "parsed";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "points.txt:3: '1\\x0c2' is not a number");
+  }
 }
 
 /// The writers' reals are printf's %.*g text, character for character, and 17 digits read back
