@@ -17,7 +17,7 @@ constexpr const char* usage =
     "usage: cdfmesh field --points FILE [--dim 2|3] [--root X0,Y0[,Z0],SIDE] --min-leaf H\n"
     "       (3D: --points FILE | --mesh FILE.stl|FILE.obj [--spacing S])\n"
     "                     [--refine levels|voronoi|objects|short] [--levels SPEC]\n"
-    "                     [--subsamples N] [--method root-down|surface-out]\n"
+    "                     [--subsamples N] [--narrow] [--method root-down|surface-out]\n"
     "                     --out-leaves FILE [--out-vtu FILE] [--out-svg FILE]\n"
     "                     [--out-vdb FILE [--vdb-half-width W]]\n"
     "                     [--max-leaves N] [--max-depth L] [--short K]\n"
@@ -61,6 +61,9 @@ int field(const po::variables_map& vm) {
   if (method != "root-down" && method != "surface-out")
     throw InputError("--method: must be root-down or surface-out, not " + method);
   job.method = method == "root-down" ? Method::root_down : Method::surface_out;
+  job.options.narrow = vm.count("narrow") > 0;
+  if (job.options.narrow && job.method == Method::surface_out)
+    throw InputError("--narrow: only with --method root-down (surface-out keeps the full lists)");
   if (vm.count("root")) job.root = parse_root<D>(get(vm, "root"));
   job.options.min_leaf = get_real(vm, "min-leaf", 0);
   job.options.subsamples = int(get_whole(vm, "subsamples", 1, 1, 64));
@@ -99,6 +102,8 @@ int run_field(const std::vector<std::string>& args) {
       "short", po::value<std::string>(), "with --refine short: most candidates a leaf keeps (8)")(
       "subsamples", po::value<std::string>(),
       "sub-boxes per axis for the dmax2 bound (1, the loose bound)")(
+      "narrow",
+      "keep of each leaf's candidates only those that can be nearest somewhere in it")(
       "method", po::value<std::string>(), "root-down (default) or surface-out")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "max-depth", po::value<std::string>(), "deepest level a split may make (31 in 2D, 21 in 3D)")(

@@ -101,6 +101,13 @@ class CellEvaluator {
 
   int subsamples() const { return parts_; }
 
+  /// After evaluate_children with three or more subsamples: each child's loose-bound minimiser,
+  /// the point whose farthest corner of the child is nearest (the best single point to narrow
+  /// the child's list against); none before or otherwise.
+  std::span<const PointId> seeds() const {
+    return parts_ >= 3 ? std::span<const PointId>(seeds_) : std::span<const PointId>();
+  }
+
  private:
   /// dmin2, dmax2 and mind2_ over `in`, for N parts per axis (0: parts_, not known statically).
   template <int N>

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -34,14 +35,30 @@ class NearestCandidates {
   std::vector<PointId> pool_;
 };
 
-/// Appends to `out` the candidates of `leaf` that are nearer than q at some corner of its box, q
-/// being a candidate nearest its centre; a relative slack of 1e-12 keeps every point rounding
-/// could misjudge.
+/// Writes to `out`, in order, the points of `in` nearer than q at some corner of `box`, and
+/// returns how many; `out` may be `in.data()`. q is `against` if given (any point will do: one
+/// farther than q everywhere in the box is nearest nowhere in it), else a point of `in` nearest
+/// the centre. Every point nearest somewhere in the box is kept: a relative slack of 1e-12 keeps
+/// those rounding could misjudge, and no point is dropped against a squared distance below
+/// 1e-290, where products underflow and relative bounds fail.
+/// @pre !in.empty()
+template <int D>
+std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
+                              std::span<const PointId> in, PointId* out,
+                              std::optional<PointId> against = std::nullopt);
+
+/// Appends to `out` the candidates of `leaf` that narrow_to_nearest keeps.
 template <int D>
 void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>& out);
 
 extern template class NearestCandidates<2>;
 extern template class NearestCandidates<3>;
+extern template std::size_t narrow_to_nearest(const PointSet<2>&, const Box<2>&,
+                                              std::span<const PointId>, PointId*,
+                                              std::optional<PointId>);
+extern template std::size_t narrow_to_nearest(const PointSet<3>&, const Box<3>&,
+                                              std::span<const PointId>, PointId*,
+                                              std::optional<PointId>);
 extern template void narrow_candidates(const Field<2>&, NodeId, std::vector<PointId>&);
 extern template void narrow_candidates(const Field<3>&, NodeId, std::vector<PointId>&);
 

@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/errors.h"
 #include "core/field.h"
+#include "core/nearest_candidates.h"
 #include "core/predicates.h"
 
 namespace cdf {
@@ -28,6 +30,12 @@ struct RefineOptions {
   std::size_t max_candidates = std::size_t{1} << 30;
   /// Sub-boxes per axis for the dmax2 bound; 1 is the loose bound.
   int subsamples = 1;
+  /// Keep of each child's candidates only those that can be nearest somewhere in it (the corner
+  /// test of narrow_to_nearest), not every point within its bound: far shorter lists where the
+  /// points are dense, so less memory and cheaper splits below. Every nearest point is still a
+  /// candidate and dmin2 stays exact; dmax2 is an upper bound from the shorter lists, so it may
+  /// be looser than the full lists' bound, and the field is no longer surface-out's.
+  bool narrow = false;
   /// Called about every 65,536 splits with the current leaf count.
   std::function<void(std::size_t)> progress;
 };
@@ -48,6 +56,7 @@ class RootDown {
         split_(split),
         evaluator_(field.points(), field.tree(), field.subsamples()),
         lists_(Tree<D>::max_depth + 1),
+        narrowed_(options.narrow ? Tree<D>::max_depth + 1 : 0),
         max_depth_(options.max_depth < 0 ? Tree<D>::max_depth : options.max_depth) {}
 
   void run(std::span<const PointId> all) {
@@ -79,8 +88,23 @@ class RootDown {
     ChildLists<D>& theirs = lists_[node.level + 1];
     std::array<CellBounds, Dim<D>::children> child_bounds;
     evaluator_.evaluate_children(node, mine, theirs, child_bounds);
-    for (int k = 0; k < Dim<D>::children; ++k)
-      visit(NodeId{index(first) + std::uint32_t(k)}, child_bounds[k], theirs[k]);
+    // Copied: the children's own splits overwrite the evaluator's.
+    std::array<std::optional<PointId>, Dim<D>::children> seeds;
+    if (options_.narrow)
+      for (std::size_t k = 0; k < evaluator_.seeds().size(); ++k) seeds[k] = evaluator_.seeds()[k];
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      const NodeId child{index(first) + std::uint32_t(k)};
+      std::span<const PointId> list = theirs[k];
+      if (options_.narrow && !list.empty()) {
+        // A child's list is read before its next sibling's is narrowed into the same buffer.
+        std::vector<PointId>& kept = narrowed_[node.level + 1];
+        kept.resize(list.size());
+        kept.resize(narrow_to_nearest(field_.points(), field_.tree().box(child), list, kept.data(),
+                                      seeds[k]));
+        list = kept;
+      }
+      visit(child, child_bounds[k], list);
+    }
   }
 
   Field<D>& field_;
@@ -88,6 +112,7 @@ class RootDown {
   Predicate& split_;
   CellEvaluator<D> evaluator_;
   std::vector<ChildLists<D>> lists_;
+  std::vector<std::vector<PointId>> narrowed_;  ///< per level, with options.narrow
   int max_depth_;
   std::size_t splits_ = 0;
 };

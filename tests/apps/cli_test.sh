@@ -61,6 +61,16 @@ if "$cdfmesh" field --dim 3 --points "$work/p3.txt" --min-leaf 0.2 --levels 0.3 
 else
   fail "3D field run"
 fi
+# Narrowed lists: the same kind of file, fewer candidates about a dense circle, none empty.
+awk 'BEGIN { for (k = 0; k < 200; ++k) print cos(k * 0.0314159), sin(k * 0.0314159) }' > "$work/ring.txt"
+if "$cdfmesh" field --points "$work/ring.txt" --levels 0.5,1 --min-leaf 0.05 --out-leaves "$work/full.csv" &&
+   "$cdfmesh" field --points "$work/ring.txt" --levels 0.5,1 --min-leaf 0.05 --narrow --out-leaves "$work/narrow.csv"; then
+  full=$(tail -n +2 "$work/full.csv" | awk -F, '{ s += $7 } END { print s }')
+  narrow=$(tail -n +2 "$work/narrow.csv" | awk -F, '{ s += $7; if ($7 < 1) empty = 1 } END { print (empty ? -1 : s) }')
+  [ "$narrow" -gt 0 ] && [ $((2 * narrow)) -lt "$full" ] && pass || fail "--narrow: $narrow candidates against $full"
+else
+  fail "--narrow run"
+fi
 "$cdfmesh" field --dim 3 --points "$work/objects.txt" --refine objects --min-leaf 0.2 \
   --out-leaves "$work/d.csv" && pass || fail "objects refinement"
 [ "$("$cdfmesh" query --points "$work/p2.txt" --at 0.5,0 | tail -1)" = "0.25,0 1" ] && pass || fail "query ties"
@@ -102,6 +112,7 @@ bad "max depth out of range" "--max-depth: must be a whole number from -1 to 31"
 bad "levels refinement without levels" "needs --levels" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine levels)
 bad "objects without ids" "needs an object id column" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine objects)
 bad "unknown refinement" "--refine: must be" $(field --points "$work/p2.txt" --min-leaf 0.1 --refine nope)
+bad "narrow with surface-out" "--narrow: only with --method root-down" $(field --points "$work/p2.txt" --min-leaf 0.1 --narrow --method surface-out)
 bad "unknown method" "--method: must be" $(field --points "$work/p2.txt" --min-leaf 0.1 --method sideways)
 bad "bad dimension" "--dim: must be 2 or 3" $(field --points "$work/p2.txt" --min-leaf 0.1 --dim 4)
 bad "3D svg" "pictures are drawn in 2D only" $(field --dim 3 --points "$work/p3.txt" --min-leaf 0.5 --out-svg "$work/x.svg")

@@ -32,18 +32,21 @@ std::vector<std::pair<std::string, PointSet<D>>> inputs() {
 }
 
 template <int D>
-Field<D> voronoi_field(const PointSet<D>& pts, double min_leaf, int subsamples) {
+Field<D> voronoi_field(const PointSet<D>& pts, double min_leaf, int subsamples,
+                       bool narrow = false) {
   RefineOptions o;
   o.min_leaf = min_leaf;
   o.subsamples = subsamples;
+  o.narrow = narrow;
   return refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, SeveralLocations<D>(pts));
 }
 
 template <int D>
-Field<D> level_field(const PointSet<D>& pts, double min_leaf, int subsamples) {
+Field<D> level_field(const PointSet<D>& pts, double min_leaf, int subsamples, bool narrow = false) {
   RefineOptions o;
   o.min_leaf = min_leaf;
   o.subsamples = subsamples;
+  o.narrow = narrow;
   const std::vector<double> levels{0, 0.05, 0.2};
   return refine_root_down(pts, {Vec<D>::Constant(-0.25), 1.5}, o, CrossesLevel(levels));
 }
@@ -97,6 +100,71 @@ TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
       for (const Field<D>& down : {voronoi_field(pts, D == 2 ? 0.02 : 0.1, subsamples),
                                    level_field(pts, D == 2 ? 0.02 : 0.1, subsamples)}) {
         expect_same_field(compute_surface_out(pts, Tree<D>(down.tree()), subsamples), down);
+      }
+    }
+}
+
+/// A narrowed field against brute force on sampled leaves: dmin2 exact, dmax2 an upper bound no
+/// tighter than the full lists' (it is taken over fewer points), every candidate within it, and
+/// every point nearest (ties included) at the corners, the centre and 40 random positions of the
+/// leaf a candidate. Returns the candidates stored.
+template <int D>
+std::size_t expect_narrowed_field(const Field<D>& field, unsigned seed) {
+  const Tree<D>& tree = field.tree();
+  const PointSet<D>& points = field.points();
+  std::vector<NodeId> leaves = tree.leaves();
+  std::mt19937_64 rng(seed);
+  std::shuffle(leaves.begin(), leaves.end(), rng);
+  leaves.resize(std::min<std::size_t>(leaves.size(), 30));
+  std::uniform_real_distribution<double> u(0, 1);
+  for (const NodeId n : leaves) {
+    const BruteCell<D> brute = brute_cell(points, tree, tree.node(n), field.subsamples());
+    EXPECT_EQ(field.dmin2(n), brute.dmin2);
+    EXPECT_GE(field.dmax2(n), brute.dmax2);
+    const auto c = field.candidates(n);
+    EXPECT_TRUE(std::is_sorted(c.begin(), c.end()));
+    const Box<D> b = tree.box(n);
+    for (const PointId p : c) EXPECT_TRUE(within_bound(min_dist2<D>(points[p], b), field.dmax2(n)));
+    std::vector<Vec<D>> samples;
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      Vec<D> x;
+      for (int i = 0; i < D; ++i) x[i] = (k >> i & 1) ? b.hi[i] : b.lo[i];
+      samples.push_back(x);
+    }
+    samples.push_back((b.lo + b.hi) / 2);
+    for (int s = 0; s < 40; ++s) {
+      Vec<D> x;
+      for (int i = 0; i < D; ++i) x[i] = std::min(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.hi[i]);
+      samples.push_back(x);
+    }
+    for (const Vec<D>& x : samples) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& p : points.coords()) best = std::min(best, dist2(p, x));
+      EXPECT_LE(best, field.dmax2(n));
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        if (dist2(points[PointId(k)], x) == best) {
+          EXPECT_TRUE(std::binary_search(c.begin(), c.end(), PointId(k)))
+              << "a nearest point of a sample is not a candidate";
+        }
+      }
+    }
+  }
+  return field.candidate_count();
+}
+
+TYPED_TEST(FieldTest, NarrowedFieldKeepsEveryNearestPoint) {
+  constexpr int D = TypeParam::value;
+  for (const auto& [name, pts] : inputs<D>())
+    for (int subsamples : {1, 3}) {
+      SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
+      expect_narrowed_field(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples, true), 5);
+      const std::size_t narrowed =
+          expect_narrowed_field(level_field(pts, D == 2 ? 0.01 : 0.05, subsamples, true), 6);
+      // Never longer than the full lists; far shorter about a dense surface.
+      const std::size_t full = level_field(pts, D == 2 ? 0.01 : 0.05, subsamples).candidate_count();
+      EXPECT_LE(narrowed, full);
+      if (name == "sphere") {
+        EXPECT_LT(2 * narrowed, full);
       }
     }
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
+#include <cmath>
 #include <random>
 
 #include "core/refine.h"
@@ -63,6 +65,76 @@ TYPED_TEST(NearestCandidatesTest, KeepsEveryNearestPoint) {
   expect_keeps_every_nearest(clustered<D>(150, 4), 0.1, 2);
   expect_keeps_every_nearest(duplicated<D>(120, 5), 0.1, 3);
   expect_keeps_every_nearest(lattice<D>(D == 2 ? 6 : 3), 0.1, 4);
+}
+
+using Exact = boost::multiprecision::cpp_rational;
+
+template <int D>
+Exact exact_dist2(const Vec<D>& a, const Vec<D>& b) {
+  Exact s = 0;
+  for (int i = 0; i < D; ++i) {
+    const Exact d = Exact(a[i]) - Exact(b[i]);
+    s += d * d;
+  }
+  return s;
+}
+
+/// A dropped point is farther than some kept point at every corner of the box, in exact
+/// arithmetic, so (the difference being affine) farther everywhere in it: never nearest, not
+/// even tied. Lists at ordinary scales, with ties (a lattice, co-circular points about a corner),
+/// and at 1e-160, where squared distances underflow and nothing may be dropped.
+TYPED_TEST(NearestCandidatesTest, NarrowToNearestDropsOnlyPointsFartherEverywhere) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::size_t dropped = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double scale = trial % 6 == 5 ? 1e-160 : 1.0;
+    Box<D> box;
+    for (int i = 0; i < D; ++i) {
+      box.lo[i] = scale * u(rng);
+      box.hi[i] = box.lo[i] + scale * (0.01 + 0.2 * u(rng));
+    }
+    std::vector<Vec<D>> coords;
+    const int n = 5 + trial % 40;
+    for (int k = 0; k < n; ++k) {
+      Vec<D> p;
+      if (trial % 3 == 1) {  // a lattice: many points tie at the box's corners
+        for (int i = 0; i < D; ++i) p[i] = scale * 0.05 * double((k >> (3 * i)) % 8);
+      } else if (trial % 3 == 2) {  // on a circle or sphere about the box's first corner
+        Vec<D> dir;
+        for (int i = 0; i < D; ++i) dir[i] = u(rng) - 0.5;
+        p = box.lo + scale * 0.3 * dir / dir.norm();
+      } else {
+        for (int i = 0; i < D; ++i) p[i] = scale * (2 * u(rng) - 0.5);
+      }
+      coords.push_back(p);
+    }
+    const PointSet<D> points(std::move(coords));
+    std::vector<PointId> in(points.size()), out(points.size());
+    for (std::size_t k = 0; k < in.size(); ++k) in[k] = PointId(k);
+    out.resize(narrow_to_nearest(points, box, in, out.data()));
+    ASSERT_FALSE(out.empty());
+    ASSERT_TRUE(std::is_sorted(out.begin(), out.end()));
+    // Squared distances near 1e-320 carry relative errors far beyond the slack: keep them all.
+    if (scale < 1) {
+      EXPECT_EQ(out.size(), in.size());
+    }
+    for (const PointId p : in) {
+      if (std::binary_search(out.begin(), out.end(), p)) continue;
+      ++dropped;
+      const bool certified = std::any_of(out.begin(), out.end(), [&](PointId q) {
+        for (int k = 0; k < Dim<D>::children; ++k) {
+          Vec<D> c;
+          for (int i = 0; i < D; ++i) c[i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
+          if (!(exact_dist2<D>(c, points[p]) > exact_dist2<D>(c, points[q]))) return false;
+        }
+        return true;
+      });
+      ASSERT_TRUE(certified) << "trial " << trial << " drops point " << index(p);
+    }
+  }
+  EXPECT_GT(dropped, 0u);  // the test exercises dropping, not only keeping
 }
 
 }  // namespace
