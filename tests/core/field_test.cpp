@@ -155,7 +155,7 @@ std::size_t expect_narrowed_field(const Field<D>& field, unsigned seed) {
 TYPED_TEST(FieldTest, NarrowedFieldKeepsEveryNearestPoint) {
   constexpr int D = TypeParam::value;
   for (const auto& [name, pts] : inputs<D>())
-    for (int subsamples : {1, 3}) {
+    for (int subsamples : {1, 2, 3}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       expect_narrowed_field(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples, true), 5);
       const std::size_t narrowed =
