@@ -42,9 +42,13 @@ SurfaceMesh mesh_surface(const Surface& surface, const SurfaceJob& job) {
   auto points = std::make_unique<PointSet<2>>(surface.points);
   const Cube<2> root = job.root ? *job.root : default_root(*points, levels.back());
   require_inside(*points, root);
+  // Everything after the refinement reads the narrowed correspondences (NearestCandidates), so
+  // the field is refined narrowed too: a split of the image cases then filters a few candidates
+  // instead of about ninety.
   const RefineOptions options{.min_leaf = job.min_leaf,
                               .max_leaves = job.max_leaves,
                               .subsamples = job.subsamples,
+                              .narrow = true,
                               .progress = job.progress};
   const bool between = job.merge.between;
   PhaseSeconds seconds;

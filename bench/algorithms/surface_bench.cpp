@@ -1,6 +1,7 @@
 /// Each thesis surface case end to end in one process (thesis Chapter 5 reports 12-22 s per
 /// case), with the seconds of every phase as counters averaged over the iterations.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <map>
 
@@ -36,4 +37,14 @@ const bool registered = [] {
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// Each iteration frees what the last one allocated. glibc's mmap threshold moves with the sizes
+// freed, so whether a case's arrays come back from the heap or as fresh pages to fault in (6 us
+// each here; 10 ms of the NACA0012 case's polygons when it ran alone) depended on the cases run
+// before it. Fixed thresholds keep freed memory in the heap for every case alike.
+int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
