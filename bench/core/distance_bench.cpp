@@ -2,9 +2,10 @@
 // h, answered by (a) a dense grid stamped exactly over the band, (b) a dense exact EDT of the
 // points' occupancy grid, (c) OpenVDB's sparse narrow band on 1 and 2 threads (2D as a one-voxel
 // slab), (d) the CDF refined to the band at leaf h, and (e) the CDF refined in the band until no
-// leaf has more than 8 candidates, with no h at all. Each row: build time, bytes, cells, and the
-// error at 10,000 random positions in the band against an independent bucket-grid search (max and
-// RMS, in units of h; grids interpolate between cell centres), and the time per query.
+// leaf has more than 8 candidates, with no h at all, and (e') the same with narrowed lists. Each
+// row: build time, bytes, cells, and the error at 10,000 random positions in the band against an
+// independent bucket-grid search (max and RMS, in units of h; grids interpolate between cell
+// centres), and the time per query.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -67,7 +68,9 @@ Accuracy measure(const std::vector<Vec<D>>& xs, const std::vector<double>& exact
   return a;
 }
 
-enum class Method { stamped, edt, vdb1, vdb2, cdf_band, cdf_short };
+/// (e') is (e) with narrowed lists (RefineOptions::narrow: only the points that can be nearest
+/// in a leaf, not every point within its bound), so that it stops at 8 of those.
+enum class Method { stamped, edt, vdb1, vdb2, cdf_band, cdf_short, cdf_short_narrowed };
 
 template <int D>
 struct Case {
@@ -125,6 +128,7 @@ void run(benchmark::State& state, const Case<D>& c, Method method) {
     } else {
       RefineOptions o;
       o.max_leaves = std::size_t{1} << 25;
+      o.narrow = method == Method::cdf_short_narrowed;
       const double reach2 = margin * margin;
       const ManyCandidates<D> many(pts, 8);
       std::optional<Field<D>> built;
@@ -175,6 +179,8 @@ const char* name(Method m) {
       return "d_cdf_band";
     case Method::cdf_short:
       return "e_cdf_short";
+    case Method::cdf_short_narrowed:
+      return "e_cdf_short_narrowed";
   }
   return "";
 }
@@ -182,7 +188,7 @@ const char* name(Method m) {
 template <int D>
 void register_case(const Case<D>& c) {
   for (Method m : {Method::stamped, Method::edt, Method::vdb1, Method::vdb2, Method::cdf_band,
-                   Method::cdf_short}) {
+                   Method::cdf_short, Method::cdf_short_narrowed}) {
     const std::string label = "Distance/" + c.name + "/h=1:" + std::to_string(c.cells) +
                               "/w=" + std::to_string(c.band_cells) + "h/" + name(m);
     benchmark::RegisterBenchmark(label.c_str(), [c, m](benchmark::State& s) { run<D>(s, c, m); })
