@@ -12,6 +12,26 @@
 
 namespace cdf::test {
 
+/// Positions to test a leaf's field at: its corners, its centre and `random` positions inside.
+template <int D>
+std::vector<Vec<D>> leaf_samples(const Box<D>& b, int random, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<D>> samples;
+  for (int k = 0; k < Dim<D>::children; ++k) {
+    Vec<D> x;
+    for (int i = 0; i < D; ++i) x[i] = (k >> i & 1) ? b.hi[i] : b.lo[i];
+    samples.push_back(x);
+  }
+  samples.push_back((b.lo + b.hi) / 2);
+  for (int s = 0; s < random; ++s) {
+    Vec<D> x;
+    for (int i = 0; i < D; ++i)
+      x[i] = std::clamp(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.lo[i], b.hi[i]);
+    samples.push_back(x);
+  }
+  return samples;
+}
+
 /// Checks invariants 1-4 on `sampled` leaves against brute force, and 5 on all of them.
 template <int D>
 void expect_field_invariants(const Field<D>& field, std::size_t max_checked, unsigned seed) {
@@ -37,7 +57,6 @@ void expect_field_invariants(const Field<D>& field, std::size_t max_checked, uns
   std::mt19937_64 rng(seed);
   std::shuffle(leaves.begin(), leaves.end(), rng);
   if (leaves.size() > max_checked) leaves.resize(max_checked);
-  std::uniform_real_distribution<double> u(0, 1);
   for (std::size_t rank = 0; rank < leaves.size(); ++rank) {
     const NodeId n = leaves[rank];
     const BruteCell<D> brute = brute_cell(points, tree, tree.node(n), field.subsamples());
@@ -51,19 +70,7 @@ void expect_field_invariants(const Field<D>& field, std::size_t max_checked, uns
     ASSERT_LE(field.dmax2(n), brute.loose);
     // Invariant 2 and 3 at samples: corners, centre and random positions in the leaf.
     const Box<D> b = tree.box(n);
-    std::vector<Vec<D>> samples;
-    for (int k = 0; k < Dim<D>::children; ++k) {
-      Vec<D> x;
-      for (int i = 0; i < D; ++i) x[i] = (k >> i & 1) ? b.hi[i] : b.lo[i];
-      samples.push_back(x);
-    }
-    samples.push_back((b.lo + b.hi) / 2);
-    for (int s = 0; s < 8; ++s) {
-      Vec<D> x;
-      for (int i = 0; i < D; ++i)
-        x[i] = std::clamp(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.lo[i], b.hi[i]);
-      samples.push_back(x);
-    }
+    const std::vector<Vec<D>> samples = leaf_samples(b, 8, rng);
     for (const Vec<D>& x : samples) {
       double best = std::numeric_limits<double>::infinity();
       for (const auto& p : points.coords()) best = std::min(best, dist2(p, x));

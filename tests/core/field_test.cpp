@@ -116,7 +116,6 @@ std::size_t expect_narrowed_field(const Field<D>& field, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::shuffle(leaves.begin(), leaves.end(), rng);
   leaves.resize(std::min<std::size_t>(leaves.size(), 30));
-  std::uniform_real_distribution<double> u(0, 1);
   for (const NodeId n : leaves) {
     const BruteCell<D> brute = brute_cell(points, tree, tree.node(n), field.subsamples());
     EXPECT_EQ(field.dmin2(n), brute.dmin2);
@@ -125,19 +124,7 @@ std::size_t expect_narrowed_field(const Field<D>& field, unsigned seed) {
     EXPECT_TRUE(std::is_sorted(c.begin(), c.end()));
     const Box<D> b = tree.box(n);
     for (const PointId p : c) EXPECT_TRUE(within_bound(min_dist2<D>(points[p], b), field.dmax2(n)));
-    std::vector<Vec<D>> samples;
-    for (int k = 0; k < Dim<D>::children; ++k) {
-      Vec<D> x;
-      for (int i = 0; i < D; ++i) x[i] = (k >> i & 1) ? b.hi[i] : b.lo[i];
-      samples.push_back(x);
-    }
-    samples.push_back((b.lo + b.hi) / 2);
-    for (int s = 0; s < 40; ++s) {
-      Vec<D> x;
-      for (int i = 0; i < D; ++i) x[i] = std::min(b.lo[i] + u(rng) * (b.hi[i] - b.lo[i]), b.hi[i]);
-      samples.push_back(x);
-    }
-    for (const Vec<D>& x : samples) {
+    for (const Vec<D>& x : leaf_samples(b, 40, rng)) {
       double best = std::numeric_limits<double>::infinity();
       for (const auto& p : points.coords()) best = std::min(best, dist2(p, x));
       EXPECT_LE(best, field.dmax2(n));
