@@ -101,9 +101,9 @@ class CellEvaluator {
 
   int subsamples() const { return parts_; }
 
-  /// After evaluate_children with three or more subsamples: each child's loose-bound minimiser,
-  /// the point whose farthest corner of the child is nearest (the best single point to narrow
-  /// the child's list against); none before or otherwise.
+  /// With three or more subsamples, each child's loose-bound minimiser in the last
+  /// evaluate_children, the point whose farthest corner of the child is nearest (the best single
+  /// point to narrow the child's list against); empty with fewer subsamples.
   std::span<const PointId> seeds() const {
     return parts_ >= 3 ? std::span<const PointId>(seeds_) : std::span<const PointId>();
   }
@@ -135,7 +135,7 @@ class CellEvaluator {
   std::vector<double> edges_;       ///< D rows of parts_ + 1 sub-box edges
   std::vector<double> terms_;       ///< D rows of parts_ per-axis farthest-end distances
   std::vector<double> grid_edges_;  ///< edges_ of the parent's 2N-part grid
-  std::array<PointId, Dim<D>::children> seeds_;  ///< per child: its loose bound's minimiser
+  std::array<PointId, Dim<D>::children> seeds_{};  ///< per child: its loose bound's minimiser
   std::vector<double> halves_;  ///< per candidate and axis: mind2 to the lower and upper half
   Eigen::ArrayXXd columns_;     ///< per candidate: coordinates and per-axis terms of the grid
 };
