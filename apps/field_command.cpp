@@ -102,8 +102,7 @@ int run_field(const std::vector<std::string>& args) {
       "short", po::value<std::string>(), "with --refine short: most candidates a leaf keeps (8)")(
       "subsamples", po::value<std::string>(),
       "sub-boxes per axis for the dmax2 bound (1, the loose bound)")(
-      "narrow",
-      "keep of each leaf's candidates only those that can be nearest somewhere in it")(
+      "narrow", "keep of each leaf's candidates only those that can be nearest somewhere in it")(
       "method", po::value<std::string>(), "root-down (default) or surface-out")(
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "max-depth", po::value<std::string>(), "deepest level a split may make (31 in 2D, 21 in 3D)")(
