@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <limits>
 #include <memory>
 #include <span>
@@ -45,6 +46,14 @@ class ChildLists {
  public:
   std::span<const PointId> operator[](int child) const {
     return {ids_.get() + std::size_t(child) * stride_, size_[child]};
+  }
+  /// A child's candidates to compact in place; truncate() then keeps the first `size`.
+  std::span<PointId> edit(int child) {
+    return {ids_.get() + std::size_t(child) * stride_, size_[child]};
+  }
+  void truncate(int child, std::size_t size) {
+    assert(size <= size_[child]);
+    size_[child] = size;
   }
 
  private:

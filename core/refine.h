@@ -56,7 +56,6 @@ class RootDown {
         split_(split),
         evaluator_(field.points(), field.tree(), field.subsamples()),
         lists_(Tree<D>::max_depth + 1),
-        narrowed_(options.narrow ? Tree<D>::max_depth + 1 : 0),
         max_depth_(options.max_depth < 0 ? Tree<D>::max_depth : options.max_depth) {}
 
   void run(std::span<const PointId> all) {
@@ -94,16 +93,12 @@ class RootDown {
       for (std::size_t k = 0; k < evaluator_.seeds().size(); ++k) seeds[k] = evaluator_.seeds()[k];
     for (int k = 0; k < Dim<D>::children; ++k) {
       const NodeId child{index(first) + std::uint32_t(k)};
-      std::span<const PointId> list = theirs[k];
-      if (options_.narrow && !list.empty()) {
-        // A child's list is read before its next sibling's is narrowed into the same buffer.
-        std::vector<PointId>& kept = narrowed_[node.level + 1];
-        kept.resize(list.size());
-        kept.resize(narrow_to_nearest(field_.points(), field_.tree().box(child), list, kept.data(),
-                                      seeds[k]));
-        list = kept;
+      if (options_.narrow && !theirs[k].empty()) {
+        const std::span<PointId> list = theirs.edit(k);
+        theirs.truncate(k, narrow_to_nearest(field_.points(), field_.tree().box(child), list,
+                                             list.data(), seeds[k]));
       }
-      visit(child, child_bounds[k], list);
+      visit(child, child_bounds[k], theirs[k]);
     }
   }
 
@@ -112,7 +107,6 @@ class RootDown {
   Predicate& split_;
   CellEvaluator<D> evaluator_;
   std::vector<ChildLists<D>> lists_;
-  std::vector<std::vector<PointId>> narrowed_;  ///< per level, with options.narrow
   int max_depth_;
   std::size_t splits_ = 0;
 };
