@@ -6,8 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
+# Debian's FindOpenVDB asks for Boost.Iostreams, which libopenvdb-dev does not depend on.
 packages=(cmake g++ make libeigen3-dev libpng-dev libboost-program-options-dev libgtest-dev
-          libbenchmark-dev libopenvdb-dev python3 python3-vtk9 gmsh)
+          libbenchmark-dev libopenvdb-dev libboost-iostreams-dev python3 python3-vtk9 gmsh)
 # CGAL (GPL, header-only) is the tests' 3D Delaunay oracle and never part of cdfmesh itself.
 if [ "${1:-}" = test ]; then packages+=(libcgal-dev); fi
 missing=()
