@@ -7,8 +7,8 @@
 namespace cdf {
 
 template <int D>
-Field<D>::Field(const PointSet<D>& points, Tree<D> tree, int subsamples)
-    : points_(&points), tree_(std::move(tree)), subsamples_(subsamples) {
+Field<D>::Field(const PointSet<D>& points, Tree<D> tree, int subsamples, bool narrowed)
+    : points_(&points), tree_(std::move(tree)), subsamples_(subsamples), narrowed_(narrowed) {
   assert(subsamples >= 1 && subsamples <= CellEvaluator<D>::max_subsamples);
   nodes_.resize(tree_.size());
 }

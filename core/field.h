@@ -23,13 +23,16 @@ namespace cdf {
 template <int D>
 class Field {
  public:
-  /// An empty field over `tree`: every node still to be assigned.
+  /// An empty field over `tree`: every node still to be assigned; `narrowed` says that the
+  /// lists assigned will be narrowed (RefineOptions::narrow).
   /// @pre 1 <= subsamples <= CellEvaluator<D>::max_subsamples
-  Field(const PointSet<D>& points, Tree<D> tree, int subsamples);
+  Field(const PointSet<D>& points, Tree<D> tree, int subsamples, bool narrowed = false);
 
   const PointSet<D>& points() const { return *points_; }
   const Tree<D>& tree() const { return tree_; }
   int subsamples() const { return subsamples_; }
+  /// Whether every leaf's list holds only points narrow_to_nearest keeps for its box.
+  bool narrowed() const { return narrowed_; }
 
   double dmin2(NodeId n) const { return nodes_[index(n)].dmin2; }
   double dmax2(NodeId n) const { return nodes_[index(n)].dmax2; }
@@ -59,6 +62,7 @@ class Field {
   const PointSet<D>* points_;
   Tree<D> tree_;
   int subsamples_;
+  bool narrowed_;
   /// One record per tree node, so that a split grows one array.
   struct NodeField {
     double dmin2 = std::numeric_limits<double>::quiet_NaN();  ///< NaN until assigned

@@ -1,9 +1,119 @@
 #include "core/nearest_candidates.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
+#include <cmath>
 
 namespace cdf {
+
+namespace {
+
+constexpr double narrowing_slack = 1 + 1e-12;
+constexpr double no_underflow = 1e-290;
+
+/// Squared distances to the box's corners, in pairs: corners 2j and 2j + 1 differ along axis 0
+/// only, so pair j holds both (corner k is hi along axis i where bit i of k is set).
+template <int D>
+using CornerValues = std::array<Eigen::Array2d, Dim<D>::children / 2>;
+
+/// Sums of squared distances to the box's faces, added in axis order as dist2 adds them.
+template <int D>
+CornerValues<D> corner_dist2(const Vec<D>& x, const Box<D>& box) {
+  const Eigen::Array2d first = (Eigen::Array2d(box.lo[0], box.hi[0]) - x[0]).square();
+  std::array<std::array<double, 2>, D - 1> rest;  // axes 1 to D - 1
+  for (int i = 1; i < D; ++i) {
+    const double lo = box.lo[i] - x[i], hi = box.hi[i] - x[i];
+    rest[i - 1] = {lo * lo, hi * hi};
+  }
+  CornerValues<D> d2;
+  for (std::size_t j = 0; j < d2.size(); ++j) {
+    d2[j] = first;
+    for (int i = 1; i < D; ++i) d2[j] += rest[i - 1][(j >> (i - 1)) & 1];
+  }
+  return d2;
+}
+
+/// A point that may be nearer than others everywhere in the box: its squared distances to the
+/// corners, enlarged by the slack. Farther than it at every corner is farther everywhere.
+template <int D>
+struct Rival {
+  CornerValues<D> reach;
+  static Rival of(const Vec<D>& q, const Box<D>& box) {
+    Rival r{corner_dist2<D>(q, box)};
+    for (Eigen::Array2d& d2 : r.reach) d2 = (d2 * narrowing_slack).max(no_underflow);
+    return r;
+  }
+  /// Without a branch: a - b > 0 exactly when a > b, for finite doubles.
+  bool beats(const CornerValues<D>& to_p) const {
+    Eigen::Array2d margin = to_p[0] - reach[0];
+    for (std::size_t j = 1; j < reach.size(); ++j) margin = margin.min(to_p[j] - reach[j]);
+    return std::min(margin[0], margin[1]) > 0;
+  }
+};
+
+/// Writes to `out`, in order, the points of `in` no rival beats, and returns how many; `out`
+/// may be `in.data()`.
+template <int D>
+std::size_t keep_unbeaten(const PointSet<D>& points, const Box<D>& box, std::span<const PointId> in,
+                          PointId* out, std::span<const Rival<D>> rivals) {
+  std::size_t kept = 0;
+  for (const PointId p : in) {
+    const CornerValues<D> to_p = corner_dist2<D>(points[p], box);
+    bool beaten = false;
+    for (const Rival<D>& r : rivals) beaten |= r.beats(to_p);
+    // Branch-free: whether a point stays is unpredictable. out[kept] is at or before the
+    // point read, so an in-place narrowing overwrites only points already read.
+    out[kept] = p;
+    kept += !beaten;
+  }
+  return kept;
+}
+
+/// The first narrowing, against q alone, which also finds the points of `in` nearest each
+/// corner: those are never farther than q everywhere, so they are among the points kept.
+template <int D>
+class FirstPass {
+ public:
+  FirstPass(const PointSet<D>& points, const Box<D>& box, PointId q)
+      : points_(points), box_(box), q_(Rival<D>::of(points[q], box)) {
+    best_.fill(Eigen::Array2d::Constant(HUGE_VAL));
+    which_.fill(Eigen::Array2d::Constant(double(index(q))));
+  }
+
+  std::size_t run(std::span<const PointId> in, PointId* out) {
+    std::size_t kept = 0;
+    for (const PointId p : in) {
+      const CornerValues<D> to_p = corner_dist2<D>(points_[p], box_);
+      // Point indices below 2^32 are exact as doubles, so the selection stays in vector
+      // registers; ties go to the first.
+      const Eigen::Array2d id = Eigen::Array2d::Constant(double(index(p)));
+      for (std::size_t j = 0; j < pairs; ++j) {
+        which_[j] = (to_p[j] < best_[j]).select(id, which_[j]);
+        best_[j] = best_[j].min(to_p[j]);
+      }
+      out[kept] = p;  // as in keep_unbeaten
+      kept += !q_.beats(to_p);
+    }
+    return kept;
+  }
+
+  std::array<PointId, Dim<D>::children> nearest_to_corners() const {
+    std::array<PointId, Dim<D>::children> nearest;
+    for (std::size_t j = 0; j < pairs; ++j)
+      for (int t = 0; t < 2; ++t) nearest[2 * j + t] = PointId(std::uint32_t(which_[j][t]));
+    return nearest;
+  }
+
+ private:
+  static constexpr std::size_t pairs = Dim<D>::children / 2;
+  const PointSet<D>& points_;
+  const Box<D>& box_;
+  Rival<D> q_;
+  std::array<Eigen::Array2d, pairs> best_, which_;
+};
+
+}  // namespace
 
 template <int D>
 std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
@@ -22,47 +132,31 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
       }
     }
   }
-  // Corners 2j and 2j + 1 differ along axis 0 only, so they are compared as a pair.
-  constexpr int pairs = Dim<D>::children / 2;
-  constexpr double no_underflow = 1e-290;
-  std::array<Eigen::Array2d, pairs> to_q;
-  for (int j = 0; j < pairs; ++j) {
-    for (int t = 0; t < 2; ++t) {
-      const int k = 2 * j + t;
-      Vec<D> corner;
-      for (int i = 0; i < D; ++i) corner[i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
-      to_q[j][t] = std::max(dist2<D>(corner, points[q]) * (1 + 1e-12), no_underflow);
-    }
-  }
-  std::size_t count = 0;
-  for (const PointId p : in) {
-    // A corner's squared distance is a sum of squared distances to the box's faces, one per
-    // axis, added in axis order as dist2 adds them.
-    const Vec<D>& x = points[p];
-    const Eigen::Array2d first = (Eigen::Array2d(box.lo[0], box.hi[0]) - x[0]).square();
-    std::array<std::array<double, 2>, D - 1> rest;  // axes 1 to D - 1
-    for (int i = 1; i < D; ++i) {
-      const double lo = box.lo[i] - x[i], hi = box.hi[i] - x[i];
-      rest[i - 1] = {lo * lo, hi * hi};
-    }
-    bool nearer = false;
-    for (int j = 0; j < pairs; ++j) {
-      Eigen::Array2d d2 = first;
-      for (int i = 1; i < D; ++i) d2 += rest[i - 1][(j >> (i - 1)) & 1];
-      nearer |= (d2 <= to_q[j]).any();
-    }
-    // Branch-free: whether a point stays is unpredictable. out[count] is at or before the
-    // point read, so an in-place narrowing overwrites only points already read.
-    out[count] = p;
-    count += nearer;
-  }
-  return count;
+  FirstPass<D> first(points, box, q);
+  const std::size_t count = first.run(in, out);
+  if (count <= 2) return count;
+  // The points nearest the corners may each be nearer everywhere than points q is not: on a
+  // sphere's (e') field this drops another third.
+  constexpr int corners = Dim<D>::children;
+  std::array<PointId, corners> nearest = first.nearest_to_corners();
+  std::sort(nearest.begin(), nearest.end());
+  std::array<Rival<D>, corners> rivals;
+  std::size_t distinct = 0;
+  for (int k = 0; k < corners; ++k)
+    if (nearest[k] != q && (k == 0 || nearest[k] != nearest[k - 1]))
+      rivals[distinct++] = Rival<D>::of(points[nearest[k]], box);
+  if (distinct == 0) return count;
+  return keep_unbeaten<D>(points, box, {out, count}, out, {rivals.data(), distinct});
 }
 
 template <int D>
 void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>& out) {
   const auto candidates = field.candidates(leaf);
   if (candidates.empty()) return;
+  if (field.narrowed()) {
+    out.insert(out.end(), candidates.begin(), candidates.end());
+    return;
+  }
   const std::size_t start = out.size();
   out.resize(start + candidates.size());
   out.resize(start + narrow_to_nearest(field.points(), field.tree().box(leaf), candidates,

@@ -2,8 +2,9 @@
 /// Every leaf's candidates narrowed to those that can be nearest somewhere in it by a test the
 /// stored lists skip: a point farther than q at every corner of the box is farther than q
 /// everywhere in it (the difference of squared distances is affine in x), so it is never
-/// nearest there. With q the point nearest the centre this leaves a few points per leaf where
-/// the lists hold dozens far from the surface; every point nearest somewhere is kept.
+/// nearest there. With q the point nearest the centre, then the points nearest the corners,
+/// this leaves a few points per leaf where the lists hold dozens far from the surface; every
+/// point nearest somewhere is kept.
 #pragma once
 
 #include <cstdint>
@@ -35,19 +36,22 @@ class NearestCandidates {
   std::vector<PointId> pool_;
 };
 
-/// Writes to `out`, in order, the points of `in` nearer than q at some corner of `box`, and
-/// returns how many; `out` may be `in.data()`. q is `against` if given (any point will do: one
-/// farther than q everywhere in the box is nearest nowhere in it), else a point of `in` nearest
-/// the centre. Every point nearest somewhere in the box is kept: a relative slack of 1e-12 keeps
-/// those rounding could misjudge, and no point is dropped against a squared distance below
-/// 1e-290, where products underflow and relative bounds fail.
+/// Writes to `out`, in order, the points of `in` that no other point of `in` is known to beat
+/// everywhere in `box`, and returns how many; `out` may be `in.data()`. A point is dropped if
+/// it is farther than a rival at the corner where the affine difference of their squared
+/// distances is least, hence at every corner and everywhere in the box. The rivals are q, then
+/// the kept points nearest each corner; q is `against` if given (any point will do), else a
+/// point of `in` nearest the centre. Every point nearest somewhere in the box is kept: a
+/// relative slack of 1e-12 keeps those rounding could misjudge, and no point is dropped against
+/// a squared distance below 1e-290, where products underflow and relative bounds fail.
 /// @pre !in.empty()
 template <int D>
 std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
                               std::span<const PointId> in, PointId* out,
                               std::optional<PointId> against = std::nullopt);
 
-/// Appends to `out` the candidates of `leaf` that narrow_to_nearest keeps.
+/// Appends to `out` the candidates of `leaf` that narrow_to_nearest keeps; a narrowed field's
+/// lists as they are.
 template <int D>
 void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>& out);
 

@@ -61,6 +61,9 @@ class RootDown {
   void run(std::span<const PointId> all) {
     std::vector<PointId> root;
     const CellBounds b = evaluator_.evaluate(field_.tree().node(Tree<D>::root()), all, root);
+    if (options_.narrow)
+      root.resize(narrow_to_nearest(field_.points(), field_.tree().box(Tree<D>::root()), root,
+                                    root.data()));
     visit(Tree<D>::root(), b, root);
   }
 
@@ -124,7 +127,7 @@ Field<D> refine_root_down(const PointSet<D>& points, const Cube<D>& root,
   if (points.empty()) throw InputError("the point set is empty");
   Tree<D> tree(root.lo, root.side);
   validate(options, root.side, Tree<D>::max_depth);
-  Field<D> field(points, std::move(tree), options.subsamples);
+  Field<D> field(points, std::move(tree), options.subsamples, options.narrow);
   // Measured fields have 30 to 200 leaves per point; the reserve is address space only.
   const std::size_t leaves = std::min(options.max_leaves, points.size() * 16 * Dim<D>::children);
   field.reserve(leaves + leaves / (Dim<D>::children - 1) + 1, 4 * leaves);

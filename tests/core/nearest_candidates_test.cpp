@@ -79,10 +79,18 @@ Exact exact_dist2(const Vec<D>& a, const Vec<D>& b) {
   return s;
 }
 
+template <int D>
+Vec<D> corner_of(const Box<D>& box, int k) {
+  Vec<D> c;
+  for (int i = 0; i < D; ++i) c[i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
+  return c;
+}
+
 /// A dropped point is farther than some kept point at every corner of the box, in exact
 /// arithmetic, so (the difference being affine) farther everywhere in it: never nearest, not
-/// even tied. Lists at ordinary scales, with ties (a lattice, co-circular points about a corner),
-/// and at 1e-160, where squared distances underflow and nothing may be dropped.
+/// even tied; and no kept point is farther everywhere than a corner's nearest point. Lists at
+/// ordinary scales, with ties (a lattice, co-circular points about a corner), and at 1e-160, where
+/// squared distances underflow and nothing may be dropped.
 TYPED_TEST(NearestCandidatesTest, NarrowToNearestDropsOnlyPointsFartherEverywhere) {
   constexpr int D = TypeParam::value;
   std::mt19937_64 rng(11);
@@ -125,13 +133,29 @@ TYPED_TEST(NearestCandidatesTest, NarrowToNearestDropsOnlyPointsFartherEverywher
       ++dropped;
       const bool certified = std::any_of(out.begin(), out.end(), [&](PointId q) {
         for (int k = 0; k < Dim<D>::children; ++k) {
-          Vec<D> c;
-          for (int i = 0; i < D; ++i) c[i] = (k >> i) & 1 ? box.hi[i] : box.lo[i];
+          const Vec<D> c = corner_of(box, k);
           if (!(exact_dist2<D>(c, points[p]) > exact_dist2<D>(c, points[q]))) return false;
         }
         return true;
       });
       ASSERT_TRUE(certified) << "trial " << trial << " drops point " << index(p);
+    }
+    // And it is strong: no kept point is farther everywhere, by more than rounding, than the
+    // point nearest a corner (random points only, where exact ties cannot blur which that is).
+    if (trial % 3 != 0 || scale < 1) continue;
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      const Vec<D> ck = corner_of(box, k);
+      const PointId r = *std::min_element(in.begin(), in.end(), [&](PointId a, PointId b) {
+        return exact_dist2<D>(ck, points[a]) < exact_dist2<D>(ck, points[b]);
+      });
+      for (const PointId p : out) {
+        bool beaten = true;
+        for (int j = 0; j < Dim<D>::children && beaten; ++j) {
+          const Vec<D> c = corner_of(box, j);
+          beaten = exact_dist2<D>(c, points[p]) > exact_dist2<D>(c, points[r]) * Exact(1.000001);
+        }
+        EXPECT_FALSE(beaten) << "trial " << trial << " keeps point " << index(p);
+      }
     }
   }
   EXPECT_GT(dropped, 0u);  // the test exercises dropping, not only keeping
