@@ -11,7 +11,7 @@ target_link_libraries(cdf_openvdb_baseline PRIVATE cdf::core OpenVDB::openvdb)
 target_include_directories(cdf_openvdb_baseline PRIVATE ${PROJECT_SOURCE_DIR})
 
 add_executable(cdf_distance_bench core/distance_bench.cpp)
-target_link_libraries(cdf_distance_bench PRIVATE cdf::core cdf::dim2 cdf::dim3 cdf_openvdb_baseline
+target_link_libraries(cdf_distance_bench PRIVATE cdf::algorithms cdf::core cdf::dim2 cdf::dim3 cdf_openvdb_baseline
                       benchmark::benchmark cdf_warnings)
 target_include_directories(cdf_distance_bench PRIVATE ${PROJECT_SOURCE_DIR})
 

@@ -16,6 +16,7 @@
 #include <random>
 #include <string>
 
+#include "algorithms/cases.h"
 #include "bench/baselines/bucket_grid.h"
 #include "bench/baselines/dense_grid.h"
 #include "bench/baselines/openvdb_band.h"
@@ -213,6 +214,20 @@ PointSet<2> naca() {
   for (const auto& p : s.coords()) pts.emplace_back(0.1 + 0.8 * p[0], 0.5 + 0.8 * p[1]);
   return PointSet<2>(std::move(pts));
 }
+/// A thesis case's surface points (in pixel units) scaled uniformly into [.1, .9]^2.
+PointSet<2> thesis_case(const std::string& name) {
+  const PointSet<2> s = surface_case(name).surface.points;
+  Box<2> b{s[PointId(0)], s[PointId(0)]};
+  for (const auto& p : s.coords()) {
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  }
+  const double scale = 0.8 / (b.hi - b.lo).maxCoeff();
+  const Vec<2> centre = 0.5 * (b.lo + b.hi);
+  std::vector<Vec<2>> pts;
+  for (const auto& p : s.coords()) pts.push_back(Vec<2>::Constant(0.5) + scale * (p - centre));
+  return PointSet<2>(std::move(pts));
+}
 // Diameter .5 in the unit cube, so that D/h = 128, 256, 512 at 1/h = 256, 512, 1024 and the
 // CDF's leaves, halvings of the root, meet h exactly.
 PointSet<3> sphere(int n) {
@@ -228,6 +243,10 @@ void register_all() {
     register_case<2>({"sine", sine, cells, 3});
     register_case<2>({"naca0012", naca, cells, 3});
   }
+  // The thesis's image cases (Figs. 5.5 to 5.16), 1,240 to 1,896 points.
+  for (const char* name : {"rectangle-diamond", "donut", "branch"})
+    for (int cells : {256, 1024, 4096, 16384, 65536})
+      register_case<2>({name, [name] { return thesis_case(name); }, cells, 3});
   for (int n : {10000, 100000})
     for (int cells : {256, 512, 1024}) {
       register_case<3>({"sphere" + std::to_string(n), [n] { return sphere(n); }, cells, 3});
