@@ -244,9 +244,10 @@ void register_all() {
     register_case<2>({"naca0012", naca, cells, 3});
   }
   // The thesis's image cases (Figs. 5.5 to 5.16), 1,240 to 1,896 points.
-  for (const char* name : {"rectangle-diamond", "donut", "branch"})
+  for (const char* name : {"rectangle-diamond", "donut", "branch"}) {
     for (int cells : {256, 1024, 4096, 16384, 65536})
       register_case<2>({name, [name] { return thesis_case(name); }, cells, 3});
+  }
   for (int n : {10000, 100000})
     for (int cells : {256, 512, 1024}) {
       register_case<3>({"sphere" + std::to_string(n), [n] { return sphere(n); }, cells, 3});
