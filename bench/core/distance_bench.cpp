@@ -248,11 +248,12 @@ void register_all() {
     for (int cells : {256, 1024, 4096, 16384, 65536})
       register_case<2>({name, [name] { return thesis_case(name); }, cells, 3});
   }
-  for (int n : {10000, 100000})
+  for (int n : {10000, 100000}) {
     for (int cells : {256, 512, 1024}) {
       register_case<3>({"sphere" + std::to_string(n), [n] { return sphere(n); }, cells, 3});
       register_case<3>({"torus" + std::to_string(n), [n] { return torus(n); }, cells, 3});
     }
+  }
   // The wide band, and a million points.
   for (int cells : {256, 512}) {
     register_case<3>({"sphere10000", [] { return sphere(10000); }, cells, 20});
