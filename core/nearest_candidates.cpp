@@ -53,13 +53,14 @@ struct Rival {
 };
 
 /// Writes to `out`, in order, the points of `in` no rival beats, and returns how many; `out`
-/// may be `in.data()`.
-template <int D>
+/// may be `in.data()`. `seen(p, to_p)` is called for every point read, with its corner distances.
+template <int D, class Seen>
 std::size_t keep_unbeaten(const PointSet<D>& points, const Box<D>& box, std::span<const PointId> in,
-                          PointId* out, std::span<const Rival<D>> rivals) {
+                          PointId* out, std::span<const Rival<D>> rivals, Seen&& seen) {
   std::size_t kept = 0;
   for (const PointId p : in) {
     const CornerValues<D> to_p = corner_dist2<D>(points[p], box);
+    seen(p, to_p);
     bool beaten = false;
     for (const Rival<D>& r : rivals) beaten |= r.beats(to_p);
     // Branch-free: whether a point stays is unpredictable. out[kept] is at or before the
@@ -70,35 +71,25 @@ std::size_t keep_unbeaten(const PointSet<D>& points, const Box<D>& box, std::spa
   return kept;
 }
 
-/// The first narrowing, against q alone, which also finds the points of `in` nearest each
-/// corner: those are never farther than q everywhere, so they are among the points kept.
+/// The points seen nearest each corner, in corner order; ties go to the first seen.
 template <int D>
-class FirstPass {
+class CornerNearest {
  public:
-  FirstPass(const PointSet<D>& points, const Box<D>& box, PointId q)
-      : points_(points), box_(box), q_(Rival<D>::of(points[q], box)) {
+  explicit CornerNearest(PointId initial) {
     best_.fill(Eigen::Array2d::Constant(HUGE_VAL));
-    which_.fill(Eigen::Array2d::Constant(double(index(q))));
+    which_.fill(Eigen::Array2d::Constant(double(index(initial))));
   }
 
-  std::size_t run(std::span<const PointId> in, PointId* out) {
-    std::size_t kept = 0;
-    for (const PointId p : in) {
-      const CornerValues<D> to_p = corner_dist2<D>(points_[p], box_);
-      // Point indices below 2^32 are exact as doubles, so the selection stays in vector
-      // registers; ties go to the first.
-      const Eigen::Array2d id = Eigen::Array2d::Constant(double(index(p)));
-      for (std::size_t j = 0; j < pairs; ++j) {
-        which_[j] = (to_p[j] < best_[j]).select(id, which_[j]);
-        best_[j] = best_[j].min(to_p[j]);
-      }
-      out[kept] = p;  // as in keep_unbeaten
-      kept += !q_.beats(to_p);
+  // Point indices below 2^32 are exact as doubles, so the selection stays in vector registers.
+  void operator()(PointId p, const CornerValues<D>& to_p) {
+    const Eigen::Array2d id = Eigen::Array2d::Constant(double(index(p)));
+    for (std::size_t j = 0; j < pairs; ++j) {
+      which_[j] = (to_p[j] < best_[j]).select(id, which_[j]);
+      best_[j] = best_[j].min(to_p[j]);
     }
-    return kept;
   }
 
-  std::array<PointId, Dim<D>::children> nearest_to_corners() const {
+  std::array<PointId, Dim<D>::children> nearest() const {
     std::array<PointId, Dim<D>::children> nearest;
     for (std::size_t j = 0; j < pairs; ++j)
       for (int t = 0; t < 2; ++t) nearest[2 * j + t] = PointId(std::uint32_t(which_[j][t]));
@@ -107,9 +98,6 @@ class FirstPass {
 
  private:
   static constexpr std::size_t pairs = Dim<D>::children / 2;
-  const PointSet<D>& points_;
-  const Box<D>& box_;
-  Rival<D> q_;
   std::array<Eigen::Array2d, pairs> best_, which_;
 };
 
@@ -132,21 +120,24 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
       }
     }
   }
-  FirstPass<D> first(points, box, q);
-  const std::size_t count = first.run(in, out);
+  // The first pass, against q alone, also finds the points nearest each corner: those are
+  // nearest somewhere, so they are kept, and each may be nearer everywhere than points q is not
+  // (on a sphere's (e') field this drops another third).
+  const Rival<D> first = Rival<D>::of(points[q], box);
+  CornerNearest<D> corners(q);
+  const std::size_t count = keep_unbeaten<D>(points, box, in, out, {&first, 1}, corners);
   if (count <= 2) return count;
-  // The points nearest the corners may each be nearer everywhere than points q is not: on a
-  // sphere's (e') field this drops another third.
-  constexpr int corners = Dim<D>::children;
-  std::array<PointId, corners> nearest = first.nearest_to_corners();
+  constexpr int corner_count = Dim<D>::children;
+  std::array<PointId, corner_count> nearest = corners.nearest();
   std::sort(nearest.begin(), nearest.end());
-  std::array<Rival<D>, corners> rivals;
+  std::array<Rival<D>, corner_count> rivals;
   std::size_t distinct = 0;
-  for (int k = 0; k < corners; ++k)
+  for (int k = 0; k < corner_count; ++k)
     if (nearest[k] != q && (k == 0 || nearest[k] != nearest[k - 1]))
       rivals[distinct++] = Rival<D>::of(points[nearest[k]], box);
   if (distinct == 0) return count;
-  return keep_unbeaten<D>(points, box, {out, count}, out, {rivals.data(), distinct});
+  return keep_unbeaten<D>(points, box, {out, count}, out, {rivals.data(), distinct},
+                          [](PointId, const CornerValues<D>&) {});
 }
 
 template <int D>

@@ -217,11 +217,7 @@ PointSet<2> naca() {
 /// A thesis case's surface points (in pixel units) scaled uniformly into [.1, .9]^2.
 PointSet<2> thesis_case(const std::string& name) {
   const PointSet<2> s = surface_case(name).surface.points;
-  Box<2> b{s[PointId(0)], s[PointId(0)]};
-  for (const auto& p : s.coords()) {
-    b.lo = b.lo.cwiseMin(p);
-    b.hi = b.hi.cwiseMax(p);
-  }
+  const Box<2> b = s.bounds();
   const double scale = 0.8 / (b.hi - b.lo).maxCoeff();
   const Vec<2> centre = 0.5 * (b.lo + b.hi);
   std::vector<Vec<2>> pts;
