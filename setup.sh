@@ -24,19 +24,20 @@ fi
 jobs=$(nproc)
 case "${1:-}" in
   demo)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
-    cmake --build build -j "$jobs"
+    # The demo needs the command line tool only; the tests' oracle (CGAL) is not installed for it.
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCDF_BUILD_TESTS=OFF > /dev/null
+    cmake --build build -j "$jobs" --target cdfmesh
     build/apps/cdfmesh case circle --out demo
     ;;
   test)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCDF_BUILD_TESTS=ON > /dev/null
     cmake --build build -j "$jobs"
-    (cd build && ctest -j "$jobs" --output-on-failure)
+    (cd build && ctest -j "$jobs" --output-on-failure --no-tests=error)
     # The same suite with sanitizers and assertions; -O1 keeps it within a few minutes.
     cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
       -DCDF_SANITIZE=ON -DCDF_BUILD_BENCH=OFF > /dev/null
     cmake --build build-sanitize -j "$jobs"
-    (cd build-sanitize && ctest -j "$jobs" --output-on-failure)
+    (cd build-sanitize && ctest -j "$jobs" --output-on-failure --no-tests=error)
     ;;
   *)
     echo "usage: bash setup.sh demo|test" >&2
