@@ -28,8 +28,50 @@ bool same_direction(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
   return sign(p.x() - v.x()) == sign(q.x() - v.x()) && sign(p.y() - v.y()) == sign(q.y() - v.y());
 }
 
+/// Disjoint boxes decide most pairs without a predicate.
+bool boxes_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
+  return std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
+         std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
+         std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
+         std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
+}
+
+/// Segments v-p and v-q, distinct but sharing the end v, overlap when collinear and pointing
+/// the same way. The sign test comes first: on pixel-grid input many such triples are collinear,
+/// and the exact turn of a collinear triple takes the slow exact stage.
+bool overlap_from_shared_end(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
+  return same_direction(v, p, q) && orient(v, p, q) == 0;
+}
+
+/// Segments a-b and c-d with four distinct ends meet anywhere.
+bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c,
+                                 const Vec<2>& d) {
+  // Both ends of one segment strictly on one side of the other: apart, after two predicates.
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d);
+  if (o1 == o2 && o1 != 0) return false;
+  const int o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o3 == o4 && o3 != 0) return false;
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
+         (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
+}
+
 constexpr std::uint32_t none = UINT32_MAX;
 constexpr int max_joining_passes = 16;
+
+/// An edge with its ends' coordinates, for the conflict tests of the planar repair. Nodes at
+/// equal coordinates are merged before, so ends are the same point exactly when the same node.
+struct Segment {
+  Vec<2> a, b;
+  std::uint32_t u, v;
+
+  bool conflicts(const Segment& t) const {
+    if (!boxes_meet(a, b, t.a, t.b)) return false;
+    if (u == t.u || u == t.v) return overlap_from_shared_end(a, b, u == t.u ? t.b : t.a);
+    if (v == t.u || v == t.v) return overlap_from_shared_end(b, a, v == t.u ? t.b : t.a);
+    return conflict_without_shared_end(a, b, t.a, t.b);
+  }
+};
 
 /// Orders edges by (a, b, kind): bucketed by a in one counting pass, each node's few edges then
 /// sorted by (b, kind); a general sort of all edges was the subdivision's largest cost.
@@ -141,43 +183,41 @@ class Subdivision {
     double typical = 0;
     if (!order.empty()) typical = std::sqrt(length2(edges_[order[order.size() / 2]]));
     const EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
-    // Only kept edges enter the grid, in priority order, so an edge is checked against the kept
-    // edges before it and nothing else. A cell's edges are a list threaded through `entries`
-    // (edge rank, next entry), from head[cell].
-    std::vector<std::uint32_t> head(grid.cell_count(), none);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;
-    std::vector<std::size_t> cells;
-    std::vector<std::array<Vec<2>, 2>> ends(order.size());
-    std::vector<Box<2>> boxes(order.size());
-    alive_.assign(edges_.size(), 0);
+    // The segments in priority order and the cells each passes through. Every cell gets a slot
+    // for each segment through it, and only kept ones fill them, in priority order: an edge is
+    // checked against the kept edges before it, read from contiguous slots.
+    std::vector<Segment> segments(order.size());
+    std::vector<std::uint32_t> cell_begin(order.size() + 1, 0), cells;
+    std::vector<std::uint32_t> slot_begin(grid.cell_count() + 1, 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
       const MeshEdge& e = edges_[order[rank]];
-      const Vec<2>& a = xy_[e.a];
-      const Vec<2>& b = xy_[e.b];
-      ends[rank] = {a, b};
-      const Box<2> box{a.cwiseMin(b), a.cwiseMax(b)};
-      boxes[rank] = box;
-      cells.clear();
-      grid.for_each_cell(a, b, [&](std::size_t cell) { cells.push_back(cell); });
+      segments[rank] = {xy_[e.a], xy_[e.b], e.a, e.b};
+      grid.for_each_cell(xy_[e.a], xy_[e.b], [&](std::size_t cell) {
+        cells.push_back(static_cast<std::uint32_t>(cell));
+        ++slot_begin[cell + 1];
+      });
+      cell_begin[rank + 1] = static_cast<std::uint32_t>(cells.size());
+    }
+    std::partial_sum(slot_begin.begin(), slot_begin.end(), slot_begin.begin());
+    std::vector<std::uint32_t> slot_end(slot_begin.begin(), slot_begin.end() - 1);
+    std::vector<Segment> slots(cells.size());
+    alive_.assign(edges_.size(), 0);
+    for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
+      const Segment& s = segments[rank];
+      const std::span<const std::uint32_t> through(cells.data() + cell_begin[rank],
+                                                   cell_begin[rank + 1] - cell_begin[rank]);
       bool clash = false;
-      for (std::size_t k = 0; k < cells.size() && !clash; ++k) {
-        for (std::uint32_t i = head[cells[k]]; i != none && !clash; i = entries[i].second) {
-          const std::uint32_t f = entries[i].first;
-          // Most pairs in a cell have disjoint boxes, decided here before the exact test.
-          const bool apart = (box.hi.array() < boxes[f].lo.array()).any() ||
-                             (boxes[f].hi.array() < box.lo.array()).any();
-          clash = !apart && segments_conflict(a, b, ends[f][0], ends[f][1]);
-        }
+      for (std::size_t k = 0; k < through.size() && !clash; ++k) {
+        const std::uint32_t cell = through[k];
+        for (std::uint32_t i = slot_begin[cell]; i < slot_end[cell] && !clash; ++i)
+          clash = s.conflicts(slots[i]);
       }
       if (clash) {
         ++repairs_.crossing;
         continue;
       }
       alive_[order[rank]] = 1;
-      for (const std::size_t cell : cells) {
-        entries.push_back({rank, head[cell]});
-        head[cell] = static_cast<std::uint32_t>(entries.size() - 1);
-      }
+      for (const std::uint32_t cell : through) slots[slot_end[cell]++] = s;
     }
   }
 
@@ -501,28 +541,12 @@ class Subdivision {
 }  // namespace
 
 bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
-  // Disjoint boxes decide most pairs without a predicate.
-  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
-      std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
-      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
-      std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
-    return false;
+  if (!boxes_meet(a, b, c, d)) return false;
   const bool ac = a == c, ad = a == d, bc = b == c, bd = b == d;
   if ((ac && bd) || (ad && bc)) return true;
-  if (ac || ad || bc || bd) {
-    const Vec<2>& v = ac || ad ? a : b;
-    const Vec<2>& p = ac || ad ? b : a;
-    const Vec<2>& q = ac || bc ? d : c;
-    return same_direction(v, p, q) && orient(v, p, q) == 0;
-  }
-  // Both ends of one segment strictly on one side of the other: apart, after two predicates.
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d);
-  if (o1 == o2 && o1 != 0) return false;
-  const int o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o3 == o4 && o3 != 0) return false;
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
-         (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
+  if (ac || ad) return overlap_from_shared_end(a, b, ac ? d : c);
+  if (bc || bd) return overlap_from_shared_end(b, a, bc ? d : c);
+  return conflict_without_shared_end(a, b, c, d);
 }
 
 int winding(const Vec<2>& a, const Vec<2>& b, const Vec<2>& q) {
