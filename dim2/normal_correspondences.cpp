@@ -18,9 +18,12 @@ class FloodFill {
         stamp_(s.adjacency.size(), 0),
         mine_(s.field.points().size(), 0),
         node_begin_(s.adjacency.size() + 1, 0) {
-    leaves_.reserve(s.adjacency.size());
-    for (const NodeId id : s.adjacency.leaves())
-      leaves_.push_back({s.field.tree().box(id), s.field.dmin2(id), s.field.dmax2(id)});
+    boxes_.reserve(s.adjacency.size());
+    bounds_.reserve(s.adjacency.size());
+    for (const NodeId id : s.adjacency.leaves()) {
+      boxes_.push_back(s.field.tree().box(id));
+      bounds_.push_back({s.field.dmin2(id), s.field.dmax2(id)});
+    }
     for (std::uint32_t n = 0; n < graph.size(); ++n) ++node_begin_[graph.leaf_of[n] + 1];
     std::partial_sum(node_begin_.begin(), node_begin_.end(), node_begin_.begin());
     nodes_.resize(graph.size());
@@ -61,15 +64,18 @@ class FloodFill {
       if (gathered_.size() < around.size()) gathered_.resize(around.size());
       std::size_t count = 0;
       for (const auto& nb : around) {
-        const LeafRecord& leaf = leaves_[nb.leaf];
+        const Bounds& leaf = bounds_[nb.leaf];
         gathered_[count] = nb.leaf;
         count += (stamp_[nb.leaf] != visit_) & (leaf.dmin2 <= hi2) & (lo2 <= leaf.dmax2);
         stamp_[nb.leaf] = visit_;
       }
+      // A leaf farther than the best node so far would never be popped: best2 only decreases.
       for (std::size_t i = 0; i < count; ++i) {
         const std::uint32_t b = gathered_[i];
         if (!shares(s_.nearest.of(b))) continue;
-        heap_.push_back({min_dist2<2>(x, leaves_[b].box), b});
+        const double d2 = min_dist2<2>(x, boxes_[b]);
+        if (d2 > best2) continue;
+        heap_.push_back({d2, b});
         std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
       }
     }
@@ -77,8 +83,7 @@ class FloodFill {
   }
 
  private:
-  struct LeafRecord {
-    Box<2> box;
+  struct Bounds {
     double dmin2, dmax2;
   };
 
@@ -95,7 +100,8 @@ class FloodFill {
   std::uint32_t visit_ = 0;
   std::vector<std::pair<double, std::uint32_t>> heap_;  ///< (box distance^2 to x, leaf)
   std::vector<std::uint32_t> gathered_;                 ///< neighbours of the leaf popped last
-  std::vector<LeafRecord> leaves_;
+  std::vector<Box<2>> boxes_;
+  std::vector<Bounds> bounds_;  ///< apart from the boxes: the neighbour loop reads only these
   std::vector<std::uint32_t> node_begin_;  ///< leaf i's nodes: nodes_[begin[i], begin[i+1])
   std::vector<std::pair<int, std::uint32_t>> nodes_;  ///< (level, node)
 };
