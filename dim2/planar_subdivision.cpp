@@ -256,33 +256,51 @@ class Subdivision {
     }
   }
 
-  void trace_faces() {
+  /// Each node's live outgoing half-edges, counter-clockwise from the direction +x. Between
+  /// passes edges only die, but for joins: the last pass's order, filtered, still holds, and only
+  /// the nodes of new edges are sorted again.
+  void order_half_edges() {
     const std::size_t halves = 2 * edges_.size();
-    out_begin_.assign(xy_.size() + 1, 0);
+    std::vector<std::uint32_t> begin(xy_.size() + 1, 0);
     for (std::uint32_t h = 0; h < halves; ++h)
-      if (alive_[h / 2]) ++out_begin_[origin(h) + 1];
-    std::partial_sum(out_begin_.begin(), out_begin_.end(), out_begin_.begin());
-    out_.assign(out_begin_.back(), 0);
-    std::vector<std::uint32_t> fill(out_begin_.begin(), out_begin_.end() - 1);
-    for (std::uint32_t h = 0; h < halves; ++h)
-      if (alive_[h / 2]) out_[fill[origin(h)]++] = h;
-    pos_.assign(halves, none);
+      if (alive_[h / 2]) ++begin[origin(h) + 1];
+    std::partial_sum(begin.begin(), begin.end(), begin.begin());
+    std::vector<std::uint32_t> out(begin.back()), fill(begin.begin(), begin.end() - 1);
+    for (const std::uint32_t h : out_)
+      if (alive_[h / 2]) out[fill[origin(h)]++] = h;
+    std::vector<char> unsorted(xy_.size(), 0);
+    for (auto h = static_cast<std::uint32_t>(ordered_halves_); h < halves; ++h) {
+      if (!alive_[h / 2]) continue;
+      out[fill[origin(h)]++] = h;
+      unsorted[origin(h)] = 1;
+    }
+    ordered_halves_ = halves;
     for (std::uint32_t v = 0; v < xy_.size(); ++v) {
+      if (!unsorted[v]) continue;
       const Vec<2>& c = xy_[v];
-      // Counter-clockwise from the direction +x: upper half-plane first, then exact turns.
+      // Upper half-plane first, then exact turns.
       const auto lower = [&](const Vec<2>& p) {
         return p.y() < c.y() || (p.y() == c.y() && p.x() < c.x());
       };
-      std::sort(out_.begin() + out_begin_[v], out_.begin() + out_begin_[v + 1],
+      std::sort(out.begin() + begin[v], out.begin() + begin[v + 1],
                 [&](std::uint32_t g, std::uint32_t h) {
                   const Vec<2>& p = xy_[dest(g)];
                   const Vec<2>& q = xy_[dest(h)];
                   if (lower(p) != lower(q)) return !lower(p);
                   return orient(c, p, q) > 0;
                 });
+    }
+    out_begin_ = std::move(begin);
+    out_ = std::move(out);
+    pos_.assign(halves, none);
+    for (std::uint32_t v = 0; v < xy_.size(); ++v)
       for (std::uint32_t i = out_begin_[v]; i < out_begin_[v + 1]; ++i)
         pos_[out_[i]] = i - out_begin_[v];
-    }
+  }
+
+  void trace_faces() {
+    order_half_edges();
+    const std::size_t halves = 2 * edges_.size();
     face_.assign(halves, none);
     face_first_.clear();
     bounded_.clear();
@@ -534,6 +552,7 @@ class Subdivision {
   std::vector<char> used_;            ///< nodes with an edge after merging
   std::vector<char> representative_;  ///< nodes not merged into another
   std::vector<std::uint32_t> out_begin_, out_, pos_, face_, face_first_;
+  std::size_t ordered_halves_ = 0;  ///< half-edges below this number are in out_'s order
   std::vector<char> bounded_;
   Repairs repairs_;
 };
