@@ -176,13 +176,18 @@ class Subdivision {
     std::vector<std::uint32_t> order(edges_.size());
     std::iota(order.begin(), order.end(), 0u);
     std::vector<std::uint64_t> key(edges_.size());
-    for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = order_key(length2(edges_[e]));
+    // Grid cells as long as the mean edge: long correspondences cross few cells, and the many
+    // short contour edges share one.
+    double mean = 0;
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+      key[e] = order_key(length2(edges_[e]));
+      mean += std::sqrt(length2(edges_[e]));
+    }
+    if (!edges_.empty()) mean /= double(edges_.size());
     stable_sort_by(order, key);
     for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = std::uint64_t(edges_[e].kind);
     stable_sort_by(order, key);
-    double typical = 0;
-    if (!order.empty()) typical = std::sqrt(length2(edges_[order[order.size() / 2]]));
-    const EdgeGrid grid = grid_of_nodes(edges_.size(), typical);
+    const EdgeGrid grid = grid_of_nodes(edges_.size(), mean);
     // The segments in priority order and the cells each passes through. Every cell gets a slot
     // for each segment through it, and only kept ones fill them, in priority order: an edge is
     // checked against the kept edges before it, read from contiguous slots.
