@@ -1,6 +1,7 @@
 #include "dim2/planar_subdivision.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <span>
@@ -122,25 +123,27 @@ class Subdivision {
   /// Nodes at equal coordinates become one, the lowest level (merged last) representing them;
   /// duplicate edges keep their strongest kind.
   void merge_coincident() {
-    // By x, then y, then level (merged nodes last), then number: stable passes from the last.
-    std::vector<std::uint32_t> order(xy_.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::vector<std::uint64_t> key(xy_.size());
+    // The representative of equal coordinates is the node of lowest level (merged nodes last),
+    // then lowest number: found in one pass over an open-addressing table of coordinates.
     int after_levels = 1;
     for (const int level : level_) after_levels = std::max(after_levels, level + 1);
-    for (std::uint32_t n = 0; n < xy_.size(); ++n)
-      key[n] = std::uint64_t(level_[n] == merged_level ? after_levels : level_[n]);
-    stable_sort_by(order, key);
-    for (int axis : {1, 0}) {
-      for (std::uint32_t n = 0; n < xy_.size(); ++n) key[n] = order_key(xy_[n][axis]);
-      stable_sort_by(order, key);
+    const auto rank = [&](std::uint32_t n) {
+      return std::pair(level_[n] == merged_level ? after_levels : level_[n], n);
+    };
+    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v + 0.0); };  // -0 is +0
+    const std::size_t mask = std::bit_ceil(2 * xy_.size() + 1) - 1;
+    std::vector<std::uint32_t> slot(mask + 1, none), to(xy_.size());
+    for (std::uint32_t n = 0; n < xy_.size(); ++n) {
+      std::uint64_t h = bits(xy_[n].x()) * 0x9E3779B97F4A7C15ull ^ bits(xy_[n].y());
+      h = (h ^ (h >> 29)) * 0xBF58476D1CE4E5B9ull;
+      std::size_t i = (h ^ (h >> 32)) & mask;
+      while (slot[i] != none && xy_[slot[i]] != xy_[n]) i = (i + 1) & mask;
+      if (slot[i] == none || rank(n) < rank(slot[i])) slot[i] = n;
+      to[n] = static_cast<std::uint32_t>(i);  // the slot, for now
     }
-    std::vector<std::uint32_t> to(xy_.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const std::uint32_t n = order[i];
-      const bool same = i > 0 && xy_[n] == xy_[order[i - 1]];
-      to[n] = same ? to[order[i - 1]] : n;
-      if (same) ++repairs_.coincident;
+    for (std::uint32_t n = 0; n < xy_.size(); ++n) {
+      to[n] = slot[to[n]];
+      if (to[n] != n) ++repairs_.coincident;
     }
     representative_.resize(xy_.size());
     for (std::uint32_t n = 0; n < xy_.size(); ++n) representative_[n] = to[n] == n;
