@@ -107,5 +107,25 @@ TEST(PlanarSubdivision, CoincidentNodesBecomeOne) {
   test::expect_valid_subdivision(m);
 }
 
+// The lowest level represents coincident nodes, merged nodes last; -0 and +0 are one point.
+TEST(PlanarSubdivision, CoincidentNodesKeepTheLowestLevel) {
+  for (const int first : {3, merged_level}) {
+    MeshGraph g;
+    g.add_node({0, 0}, 1, 0);
+    g.add_node({1, 0}, first, 1);
+    g.add_node({0, 1}, 1, 2);
+    g.add_node({1, -0.0}, 2, 3);
+    g.add_node({1, 0}, merged_level, 4);
+    for (const auto& [a, b] : {std::pair{0u, 1u}, {1u, 2u}, {2u, 0u}, {3u, 2u}, {4u, 0u}})
+      g.add_edge(a, b, contour);
+    const auto m = planar_subdivision(g);
+    EXPECT_EQ(m.repairs.coincident, 2u);
+    ASSERT_EQ(m.nodes.size(), 3u);
+    for (std::size_t n = 0; n < m.nodes.size(); ++n)
+      if (m.nodes[n] == Vec<2>(1, 0)) EXPECT_EQ(m.levels[n], 2);
+    test::expect_valid_subdivision(m);
+  }
+}
+
 }  // namespace
 }  // namespace cdf
