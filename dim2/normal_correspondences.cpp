@@ -1,12 +1,55 @@
 #include "dim2/normal_correspondences.h"
 
 #include <algorithm>
-#include <functional>
 #include <limits>
 #include <numeric>
 
 namespace cdf {
 namespace {
+
+/// A binary min-heap of leaves by squared distance, with a +inf sentinel past the last entry so
+/// that sifting down picks a child without a branch: the order of two distances is as good as
+/// random, and std::pop_heap's branches on it were most of the flood fill's mispredictions.
+class LeafQueue {
+ public:
+  struct Entry {
+    double d2;
+    std::uint32_t leaf;
+  };
+
+  LeafQueue() { clear(); }
+  void clear() { heap_.assign(1, sentinel); }
+  bool empty() const { return heap_.size() == 1; }
+  const Entry& top() const { return heap_.front(); }
+
+  void push(const Entry& e) {
+    std::size_t i = heap_.size() - 1;
+    heap_.push_back(sentinel);
+    for (; i > 0 && e.d2 < heap_[(i - 1) / 2].d2; i = (i - 1) / 2) heap_[i] = heap_[(i - 1) / 2];
+    heap_[i] = e;
+  }
+
+  /// Removes the nearest entry. @pre !empty()
+  void pop() {
+    const std::size_t n = heap_.size() - 2;  // entries left after this pop
+    const Entry last = heap_[n];
+    heap_[n] = sentinel;
+    heap_.pop_back();
+    if (n == 0) return;
+    std::size_t i = 0;
+    for (std::size_t c = 1; c < n; c = 2 * i + 1) {
+      c += static_cast<std::size_t>(heap_[c + 1].d2 < heap_[c].d2);  // heap_[n] is the sentinel
+      if (!(heap_[c].d2 < last.d2)) break;
+      heap_[i] = heap_[c];
+      i = c;
+    }
+    heap_[i] = last;
+  }
+
+ private:
+  static constexpr Entry sentinel{std::numeric_limits<double>::infinity(), 0};
+  std::vector<Entry> heap_;  ///< the entries, then the sentinel
+};
 
 /// The flood fill of thesis Fig. 3.9, with a visit stamp per leaf so no search clears anything.
 /// What a search reads of each leaf (box, bounds, nodes) sits in flat arrays in Morton order.
@@ -42,15 +85,14 @@ class FloodFill {
       return std::any_of(theirs.begin(), theirs.end(),
                          [&](PointId p) { return mine_[index(p)] == visit_; });
     };
-    heap_.clear();
-    heap_.push_back({0.0, start});
+    queue_.clear();
+    queue_.push({0.0, start});
     stamp_[start] = visit_;
     std::uint32_t best = MeshGraph::none;
     double best2 = std::numeric_limits<double>::infinity();
-    while (!heap_.empty() && heap_.front().first <= best2) {
-      std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-      const std::uint32_t a = heap_.back().second;
-      heap_.pop_back();
+    while (!queue_.empty() && queue_.top().d2 <= best2) {
+      const std::uint32_t a = queue_.top().leaf;
+      queue_.pop();
       const std::uint32_t n = node_at(a, target);
       if (n != MeshGraph::none) {
         const double d2 = dist2<2>(x, graph_.xy[n]);
@@ -75,8 +117,7 @@ class FloodFill {
         if (!shares(s_.nearest.of(b))) continue;
         const double d2 = min_dist2<2>(x, boxes_[b]);
         if (d2 > best2) continue;
-        heap_.push_back({d2, b});
-        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+        queue_.push({d2, b});
       }
     }
     return best;
@@ -98,8 +139,8 @@ class FloodFill {
   std::vector<std::uint32_t> stamp_;  ///< leaves seen in the current search
   std::vector<std::uint32_t> mine_;   ///< the start leaf's candidates in the current search
   std::uint32_t visit_ = 0;
-  std::vector<std::pair<double, std::uint32_t>> heap_;  ///< (box distance^2 to x, leaf)
-  std::vector<std::uint32_t> gathered_;                 ///< neighbours of the leaf popped last
+  LeafQueue queue_;                      ///< leaves to visit by box distance^2 to x
+  std::vector<std::uint32_t> gathered_;  ///< neighbours of the leaf popped last
   std::vector<Box<2>> boxes_;
   std::vector<Bounds> bounds_;  ///< apart from the boxes: the neighbour loop reads only these
   std::vector<std::uint32_t> node_begin_;  ///< leaf i's nodes: nodes_[begin[i], begin[i+1])
