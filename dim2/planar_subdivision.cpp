@@ -336,8 +336,9 @@ class Subdivision {
   /// The half-edge after h along its face (the face on h's left).
   std::uint32_t next(std::uint32_t h) const {
     const std::uint32_t v = dest(h);
-    const std::uint32_t degree = out_begin_[v + 1] - out_begin_[v];
-    return out_[out_begin_[v] + (pos_[h ^ 1] + degree - 1) % degree];
+    // The half-edge before h's twin around v, cyclically: a select, not a division.
+    const std::uint32_t at = pos_[h ^ 1];
+    return out_[(at == 0 ? out_begin_[v + 1] : out_begin_[v] + at) - 1];
   }
 
   bool remove_bridges() {
