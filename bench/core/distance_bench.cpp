@@ -250,14 +250,15 @@ void register_all() {
       register_case<3>({"torus" + std::to_string(n), [n] { return torus(n); }, cells, 3});
     }
   }
-  // The wide band, and a million points. Not run: a million points at D/h = 512 or in the wide
-  // band, where one repetition of (c) and (d) alone would take minutes.
-  for (int n : {10000, 100000}) {
-    for (int cells : {256, 512}) {
-      register_case<3>({"sphere" + std::to_string(n), [n] { return sphere(n); }, cells, 20});
-      register_case<3>({"torus" + std::to_string(n), [n] { return torus(n); }, cells, 20});
-    }
+  // The wide band, and a million points. Not run: 100k points in the wide band at D/h = 256 and
+  // 512, and 1M points at D/h = 512 or in the wide band, where one repetition of (a) or (c)
+  // would take minutes (over 30 s each for 100k points in the wide band at D/h = 128).
+  for (int cells : {256, 512}) {
+    register_case<3>({"sphere10000", [] { return sphere(10000); }, cells, 20});
+    register_case<3>({"torus10000", [] { return torus(10000); }, cells, 20});
   }
+  register_case<3>({"sphere100000", [] { return sphere(100000); }, 256, 20});
+  register_case<3>({"torus100000", [] { return torus(100000); }, 256, 20});
   for (int cells : {256, 512}) {
     register_case<3>({"sphere1000000", [] { return sphere(1000000); }, cells, 3});
     register_case<3>({"torus1000000", [] { return torus(1000000); }, cells, 3});
