@@ -183,8 +183,9 @@ class Subdivision {
     // short contour edges share one.
     double mean = 0;
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      key[e] = order_key(length2(edges_[e]));
-      mean += std::sqrt(length2(edges_[e]));
+      const double l2 = length2(edges_[e]);
+      key[e] = order_key(l2);
+      mean += std::sqrt(l2);
     }
     if (!edges_.empty()) mean /= double(edges_.size());
     stable_sort_by(order, key);
