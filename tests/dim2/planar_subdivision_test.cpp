@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/dim2/mesh_oracle.h"
 
 namespace cdf {
@@ -121,8 +123,9 @@ TEST(PlanarSubdivision, CoincidentNodesKeepTheLowestLevel) {
     const auto m = planar_subdivision(g);
     EXPECT_EQ(m.repairs.coincident, 2u);
     ASSERT_EQ(m.nodes.size(), 3u);
-    for (std::size_t n = 0; n < m.nodes.size(); ++n)
-      if (m.nodes[n] == Vec<2>(1, 0)) EXPECT_EQ(m.levels[n], 2);
+    const auto at = std::find(m.nodes.begin(), m.nodes.end(), Vec<2>(1, 0));
+    ASSERT_NE(at, m.nodes.end());
+    EXPECT_EQ(m.levels[at - m.nodes.begin()], 2);
     test::expect_valid_subdivision(m);
   }
 }
