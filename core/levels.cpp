@@ -28,11 +28,12 @@ std::vector<double> parse_levels(const std::string& spec) {
     levels = parse_real_list(spec, "--levels");
   }
   for (std::size_t k = 0; k < levels.size(); ++k) {
-    if (levels[k] < 0)
-      throw InputError("--levels: level " + std::to_string(k + 1) + " is negative");
+    // The values, not their positions: "level 1" would read as the distance 1.
+    const std::string value = format_real(levels[k], 6);
+    if (levels[k] < 0) throw InputError("--levels: " + value + " is negative");
     if (k > 0 && !(levels[k] > levels[k - 1]))
-      throw InputError("--levels: levels must be increasing; level " + std::to_string(k + 1) +
-                       " is not greater than level " + std::to_string(k));
+      throw InputError("--levels: must be increasing, and " + value + " follows " +
+                       format_real(levels[k - 1], 6));
   }
   if (levels.front() != 0) levels.insert(levels.begin(), 0.0);
   return levels;

@@ -39,7 +39,7 @@ Cube<D> parse_root(const std::string& text) {
     throw InputError("--root: expected " + std::to_string(D + 1) +
                      " numbers (the lower corner, then the side), got " + std::to_string(v.size()));
   if (!(v[D] > 0))
-    throw InputError("--root: the side must be positive, not " + std::to_string(v[D]));
+    throw InputError("--root: the side must be positive, not " + format_real(v[D], 6));
   Cube<D> c;
   for (int i = 0; i < D; ++i) c.lo[i] = v[i];
   c.side = v[D];
