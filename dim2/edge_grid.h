@@ -16,17 +16,22 @@ class EdgeGrid {
  public:
   /// @param bounds holds every segment inserted or queried; about `expected` segments
   EdgeGrid(const Box<2>& bounds, double typical_length, std::size_t expected) : lo_(bounds.lo) {
-    const Vec<2> extent = (bounds.hi - bounds.lo).cwiseMax(1e-300);
-    // Cells about as long as a typical edge, but never more than a few per expected edge.
+    const Vec<2> extent = (bounds.hi - bounds.lo).cwiseMax(0.0);
+    // Cells about as long as a typical edge, but never more than a few per expected edge, nor
+    // more than 4096 along an axis; one cell if every end is the same point.
     double cell = std::max(typical_length, std::sqrt(extent.prod() / (4.0 * (expected + 1))));
     cell = std::max(cell, extent.maxCoeff() / 4096);
+    if (!(cell > 0)) cell = 1;
     inverse_ = 1 / cell;
     for (int i = 0; i < 2; ++i) cells_[i] = 1 + static_cast<int>(extent[i] * inverse_);
     lists_.resize(std::size_t(cells_[0]) * cells_[1]);
   }
 
   void insert(std::uint32_t id, const Vec<2>& a, const Vec<2>& b) {
-    visit_cells(a, b, [&](std::size_t cell) { lists_[cell].push_back(id); });
+    visit_cells(a, b, [&](std::size_t cell) {
+      lists_[cell].push_back(id);
+      return false;
+    });
   }
 
   std::size_t cell_count() const { return lists_.size(); }
@@ -34,20 +39,25 @@ class EdgeGrid {
   /// Calls fn(cell) for every cell number the segment [a, b] passes through.
   template <class Fn>
   void for_each_cell(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
-    visit_cells(a, b, [&](std::size_t cell) { fn(cell); });
+    visit_cells(a, b, [&](std::size_t cell) {
+      fn(cell);
+      return false;
+    });
   }
 
-  /// Calls fn(id) once for every segment inserted into a cell the segment [a, b] passes through.
-  template <class Fn>
-  void for_each_near(const Vec<2>& a, const Vec<2>& b, Fn&& fn) {
+  /// Whether pred(id) holds for a segment inserted into a cell the segment [a, b] passes
+  /// through; each is tested once, and the walk stops at the first that holds.
+  template <class Pred>
+  bool any_near(const Vec<2>& a, const Vec<2>& b, Pred&& pred) {
     ++visit_;
-    visit_cells(a, b, [&](std::size_t cell) {
+    return visit_cells(a, b, [&](std::size_t cell) {
       for (const std::uint32_t id : lists_[cell]) {
         if (id >= stamp_.size()) stamp_.resize(id + 1, 0);
         if (stamp_[id] == visit_) continue;
         stamp_[id] = visit_;
-        fn(id);
+        if (pred(id)) return true;
       }
+      return false;
     });
   }
 
@@ -58,8 +68,9 @@ class EdgeGrid {
   }
   /// Visits the cells the segment passes through: column by column, the rows its y-range
   /// within the column covers, padded so that rounding cannot lose a cell two segments share.
+  /// Stops, and returns true, once fn(cell) returns true.
   template <class Fn>
-  void visit_cells(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
+  bool visit_cells(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
     const Vec<2>& p = a.x() <= b.x() ? a : b;
     const Vec<2>& q = a.x() <= b.x() ? b : a;
     const int x0 = cell_of(p.x(), 0), x1 = cell_of(q.x(), 0);
@@ -74,8 +85,10 @@ class EdgeGrid {
         yb = p.y() + slope * (right - p.x());
       }
       const int y0 = cell_of(std::min(ya, yb) - pad, 1), y1 = cell_of(std::max(ya, yb) + pad, 1);
-      for (int y = y0; y <= y1; ++y) fn(std::size_t(y) * cells_[0] + x);
+      for (int y = y0; y <= y1; ++y)
+        if (fn(std::size_t(y) * cells_[0] + x)) return true;
     }
+    return false;
   }
 
   Vec<2> lo_;

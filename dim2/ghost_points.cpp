@@ -44,17 +44,16 @@ std::vector<Vec<2>> ghost_points(std::span<const Vec<2>> sites,
     const double depth = std::sqrt(3.0) / 2 * length;
     // Where the boundary across is nearer than twice that, the hole is thin: its own sites
     // block edges across it, and a ghost would sit inside the segments' circles.
-    bool thin = false;
-    grid.for_each_near(mid, mid + 2 * depth * normal, [&](std::uint32_t f) {
-      if (f == k) return;
+    const bool thin = grid.any_near(mid, mid + 2 * depth * normal, [&](std::uint32_t f) {
+      if (f == k) return false;
       const Vec<2>& c = sites[segments[f][0]];
       const Vec<2> e = sites[segments[f][1]] - c;
       const double den = normal.x() * e.y() - normal.y() * e.x();
-      if (den == 0) return;
+      if (den == 0) return false;
       const Vec<2> w = c - mid;
       const double s = (w.x() * e.y() - w.y() * e.x()) / den;
       const double r = (w.x() * normal.y() - w.y() * normal.x()) / den;
-      thin = thin || (s > 0 && s < 2 * depth && r >= 0 && r <= 1);
+      return s > 0 && s < 2 * depth && r >= 0 && r <= 1;
     });
     if (!thin) ghosts.push_back(mid + depth * normal);
   }
@@ -69,9 +68,11 @@ std::array<long, 2> first_conflicting_segments(std::span<const Vec<2>> sites,
     const Vec<2>& a = sites[segments[k][0]];
     const Vec<2>& b = sites[segments[k][1]];
     long found = -1;
-    grid.for_each_near(a, b, [&](std::uint32_t f) {
-      if (f <= k || found >= 0) return;
-      if (segments_conflict(a, b, sites[segments[f][0]], sites[segments[f][1]])) found = f;
+    grid.any_near(a, b, [&](std::uint32_t f) {
+      if (f <= k || !segments_conflict(a, b, sites[segments[f][0]], sites[segments[f][1]]))
+        return false;
+      found = f;
+      return true;
     });
     if (found >= 0) return {long(k), found};
   }

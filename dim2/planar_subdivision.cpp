@@ -6,11 +6,14 @@
 #include <numeric>
 #include <span>
 #include <tuple>
+#include <unordered_map>
 
 #include "core/disjoint_sets.h"
 #include "core/radix_sort.h"
 #include "core/robust_predicates.h"
+#include "dim2/box_grid.h"
 #include "dim2/edge_grid.h"
+#include "dim2/point_grid.h"
 
 namespace cdf {
 namespace {
@@ -59,6 +62,7 @@ bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const Vec<2>&
 
 constexpr std::uint32_t none = UINT32_MAX;
 constexpr int max_joining_passes = 16;
+constexpr std::size_t max_bridge_tries = 64;
 
 /// An edge with its ends' coordinates, for the conflict tests of the planar repair. Nodes at
 /// equal coordinates are merged before, so ends are the same point exactly when the same node.
@@ -162,7 +166,7 @@ class Subdivision {
     for (const MeshEdge& e : edges_) used_[e.a] = used_[e.b] = 1;
   }
 
-  EdgeGrid grid_of_nodes(std::size_t expected, double typical) const {
+  Box<2> bounds_of_used_nodes() const {
     Box<2> b{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};
     for (std::size_t n = 0; n < xy_.size(); ++n) {
       if (!used_[n]) continue;
@@ -170,7 +174,10 @@ class Subdivision {
       b.hi = b.hi.cwiseMax(xy_[n]);
     }
     if (b.lo.x() > b.hi.x()) b = {Vec<2>::Zero(), Vec<2>::Ones()};
-    return EdgeGrid(b, typical, expected);
+    return b;
+  }
+  EdgeGrid grid_of_nodes(std::size_t expected, double typical) const {
+    return EdgeGrid(bounds_of_used_nodes(), typical, expected);
   }
 
   /// Keeps each edge, strongest kind and then shortest first, unless it conflicts with one kept.
@@ -421,7 +428,8 @@ class Subdivision {
   }
 
   /// Joins every component nested in a bounded face of another by two non-crossing edges, which
-  /// split the face with a hole into two; removes a component no such pair of edges reaches.
+  /// split the face with a hole into two. Components none reaches are removed only when a pass
+  /// joins none (or joining has gone on for too many passes).
   bool join_islands(bool join) {
     DisjointSets components(xy_.size());
     for (std::uint32_t e = 0; e < edges_.size(); ++e)
@@ -437,32 +445,38 @@ class Subdivision {
     // The bounded faces' rings in one flat array: ring f is ring_nodes[ring_begin[f], [f + 1]).
     std::vector<std::uint32_t> ring_nodes, ring_begin(face_first_.size() + 1, 0);
     std::vector<Box<2>> boxes(face_first_.size());
+    BoxGrid faces(bounds_of_used_nodes(), face_first_.size());
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
       const std::size_t first = ring_nodes.size();
       if (bounded_[f]) append_face_nodes(f, ring_nodes);
       ring_begin[f + 1] = static_cast<std::uint32_t>(ring_nodes.size());
       if (!bounded_[f]) continue;
-      boxes[f] = {xy_[ring_nodes[first]], xy_[ring_nodes[first]]};
+      Box<2>& box = boxes[f];
+      box = {xy_[ring_nodes[first]], xy_[ring_nodes[first]]};
       for (std::size_t i = first; i < ring_nodes.size(); ++i) {
-        boxes[f].lo = boxes[f].lo.cwiseMin(xy_[ring_nodes[i]]);
-        boxes[f].hi = boxes[f].hi.cwiseMax(xy_[ring_nodes[i]]);
+        box.lo = box.lo.cwiseMin(xy_[ring_nodes[i]]);
+        box.hi = box.hi.cwiseMax(xy_[ring_nodes[i]]);
       }
+      faces.insert(f, box);
     }
     const auto ring = [&](std::uint32_t f) {
       return std::span<const std::uint32_t>(ring_nodes.data() + ring_begin[f],
                                             ring_begin[f + 1] - ring_begin[f]);
     };
+    const EdgesByComponent edges_of(*this, components);
     EdgeGrid grid = grid_of_nodes(edges_.size(), 0);
     for (std::uint32_t e = 0; e < edges_.size(); ++e)
       if (alive_[e]) grid.insert(e, xy_[edges_[e].a], xy_[edges_[e].b]);
-    bool changed = false;
+    std::unordered_map<std::uint32_t, PointGrid> ring_grids;  // by face, as islands need them
+    bool joined = false;
+    std::vector<std::uint32_t> stranded;  // nested components this pass could not join
     for (const std::uint32_t o : outer) {
       const std::vector<std::uint32_t> island = face_nodes(o);
       const Vec<2>& q = xy_[island[0]];
       std::uint32_t around = none;
       double around_area = HUGE_VAL;
-      for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-        if (!bounded_[f] || component_of_face[f] == component_of_face[o]) continue;
+      for (const std::uint32_t f : faces.near(q)) {
+        if (component_of_face[f] == component_of_face[o]) continue;
         if (!within_box(q, boxes[f].lo, boxes[f].hi) || !inside(ring(f), q)) continue;
         const double a = ring_area(xy_, ring(f));
         if (a < around_area) {
@@ -471,28 +485,69 @@ class Subdivision {
         }
       }
       if (around == none) continue;
-      changed = true;
-      if (!join || !bridge_twice(island, ring(around), grid))
-        remove_component(component_of_face[o], components);
+      auto near = ring_grids.find(around);
+      if (near == ring_grids.end()) near = ring_grids.try_emplace(around, xy_, ring(around)).first;
+      if (join && bridge_twice(island, near->second, grid)) {
+        joined = true;
+      } else {
+        stranded.push_back(component_of_face[o]);
+      }
     }
-    return changed;
+    // A component walled in by others may reach one joined in this pass once the faces are
+    // traced again; it is removed only when a pass joins nothing.
+    if (joined) return true;
+    for (const std::uint32_t c : stranded) {
+      for (const std::uint32_t e : edges_of.of(c)) {
+        if (!alive_[e]) continue;
+        alive_[e] = 0;
+        ++repairs_.island;
+      }
+    }
+    return !stranded.empty();
   }
+
+  /// The live edges of each component, by the component of their first end.
+  class EdgesByComponent {
+   public:
+    EdgesByComponent(const Subdivision& s, DisjointSets& components) : begin_(s.xy_.size() + 1, 0) {
+      for (std::uint32_t e = 0; e < s.edges_.size(); ++e)
+        if (s.alive_[e]) ++begin_[components.find(s.edges_[e].a) + 1];
+      std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
+      edges_.resize(begin_.back());
+      std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
+      for (std::uint32_t e = 0; e < s.edges_.size(); ++e)
+        if (s.alive_[e]) edges_[fill[components.find(s.edges_[e].a)]++] = e;
+    }
+    std::span<const std::uint32_t> of(std::uint32_t root) const {
+      return {edges_.data() + begin_[root], begin_[root + 1] - begin_[root]};
+    }
+
+   private:
+    std::vector<std::uint32_t> begin_, edges_;
+  };
 
   bool visible(EdgeGrid& grid, std::uint32_t u, std::uint32_t w) {
-    bool clash = false;
-    grid.for_each_near(xy_[u], xy_[w], [&](std::uint32_t f) {
-      clash = clash ||
-              (alive_[f] && segments_conflict(xy_[u], xy_[w], xy_[edges_[f].a], xy_[edges_[f].b]));
+    return !grid.any_near(xy_[u], xy_[w], [&](std::uint32_t f) {
+      return alive_[f] && segments_conflict(xy_[u], xy_[w], xy_[edges_[f].a], xy_[edges_[f].b]);
     });
-    return !clash;
   }
 
-  bool bridge_twice(std::span<const std::uint32_t> island, std::span<const std::uint32_t> around,
+  /// Joins the island to the ring around it by the two shortest edges that cross nothing
+  /// and share no end, among the island's nearest pairs.
+  bool bridge_twice(std::span<const std::uint32_t> island, const PointGrid& around,
                     EdgeGrid& grid) {
+    // Only the nearest pairs are tried: a component none of them joins waits for the next
+    // pass, when the components walling it in may have joined (testing every pair of island
+    // and ring made a 128 x 128 checkerboard take minutes). The nearest pairs overall are among
+    // each island node's nearest ring nodes.
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
-    for (const std::uint32_t u : island)
-      for (const std::uint32_t w : around) pairs.emplace_back(dist2<2>(xy_[u], xy_[w]), u, w);
+    std::vector<PointGrid::Hit> hits;
+    for (const std::uint32_t u : island) {
+      around.nearest(xy_[u], max_bridge_tries, hits, [](std::uint32_t) { return true; });
+      for (const auto& [d2, w] : hits) pairs.emplace_back(d2, u, w);
+    }
     std::sort(pairs.begin(), pairs.end());
+    pairs.resize(std::min(pairs.size(), max_bridge_tries));
     std::uint32_t first = none;
     for (const auto& [d2, u, w] : pairs) {
       if (first != none && (edges_[first].a == u || edges_[first].b == w)) continue;
@@ -510,15 +565,6 @@ class Subdivision {
       --repairs_.hole;
     }
     return false;
-  }
-
-  void remove_component(std::uint32_t c, DisjointSets& components) {
-    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      if (alive_[e] && components.find(edges_[e].a) == c) {
-        alive_[e] = 0;
-        ++repairs_.island;
-      }
-    }
   }
 
   PolygonMesh result() {

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/random_points.h"
 #include "dim2/generators.h"
+#include "dim2/image_surface.h"
 #include "tests/dim2/mesh_oracle.h"
 
 namespace cdf {
@@ -186,6 +187,25 @@ TEST(SurfaceMesh, CorrespondencesAreClassifiedByTheirEndsDegrees) {
   EXPECT_EQ(kinds.shock, 2u);
   EXPECT_EQ(kinds.one_to_one, 1u);
   EXPECT_EQ(kinds.to_merged, 1u);
+}
+
+/// A thick checkerboard makes hundreds of nested components, most walled in by others: every
+/// one is joined (none removed), and the mesh is sound. Joining used to test every pair of
+/// island and ring nodes, and a 64 x 64 board took 15 s.
+TEST(SurfaceMesh, ACheckerboardImageKeepsEveryComponent) {
+  GrayImage board;
+  board.width = board.height = 24;
+  for (int row = 0; row < board.height; ++row)
+    for (int column = 0; column < board.width; ++column)
+      board.gray.push_back((row + column) % 2 ? 255 : 0);
+  SurfaceJob job;
+  job.levels = {1, 2, 3};
+  job.min_leaf = 0.5;
+  const SurfaceMesh r = mesh_surface(image_surface(board, {127, true}, "board"), job);
+  expect_sound(r, job.min_leaf);
+  EXPECT_GT(r.mesh.repairs.hole, 100u);
+  EXPECT_EQ(r.mesh.repairs.island, 0u);
+  EXPECT_EQ(r.mesh.repairs.isolated, 0u);
 }
 
 TEST(SurfaceMesh, BadInputIsRefused) {

@@ -84,6 +84,28 @@ TEST(PlanarSubdivision, ANestedSquareIsJoinedToTheOneAroundIt) {
   test::expect_valid_subdivision(m);
 }
 
+/// A square with a grid of unit squares inside: the inner ones are walled in by the outer ones,
+/// so they are joined in later passes, once those around them have been (none removed).
+TEST(PlanarSubdivision, SquaresWalledInByOthersAreJoinedInLaterPasses) {
+  constexpr int rows = 12;
+  std::vector<Vec<2>> nodes{{0, 0}, {3 * rows, 0}, {3 * rows, 3 * rows}, {0, 3 * rows}};
+  std::vector<MeshEdge> edges{{0, 1, contour}, {1, 2, contour}, {2, 3, contour}, {3, 0, contour}};
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < rows; ++j) {
+      const auto n = static_cast<std::uint32_t>(nodes.size());
+      const double x = 3 * i + 1, y = 3 * j + 1;
+      nodes.insert(nodes.end(), {{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}});
+      for (std::uint32_t k = 0; k < 4; ++k) edges.push_back({n + k, n + (k + 1) % 4, contour});
+    }
+  }
+  const auto m = planar_subdivision(graph_of(nodes, edges));
+  EXPECT_EQ(m.repairs.island, 0u);
+  EXPECT_EQ(m.repairs.isolated, 0u);
+  EXPECT_EQ(m.repairs.hole, 2u * rows * rows);
+  EXPECT_EQ(m.nodes.size(), nodes.size());
+  test::expect_valid_subdivision(m);
+}
+
 TEST(PlanarSubdivision, TwoSquaresMeetingAtACornerAreTwoPolygons) {
   const auto m = planar_subdivision(
       graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 1}, {2, 2}, {1, 2}}, {{0, 1, contour},

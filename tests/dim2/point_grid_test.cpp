@@ -1,0 +1,64 @@
+#include "dim2/point_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace cdf {
+namespace {
+
+/// The k nearest by brute force, ordered as PointGrid orders them.
+std::vector<PointGrid::Hit> brute_nearest(const std::vector<Vec<2>>& xy,
+                                          const std::vector<std::uint32_t>& ids, const Vec<2>& q,
+                                          std::size_t k, std::uint32_t skip_below) {
+  std::vector<PointGrid::Hit> all;
+  for (const std::uint32_t id : ids)
+    if (id >= skip_below) all.emplace_back(dist2<2>(q, xy[id]), id);
+  std::sort(all.begin(), all.end());
+  all.resize(std::min(all.size(), k));
+  return all;
+}
+
+/// Random and lattice points (many ties, repeated ids), queries inside and far outside.
+TEST(PointGrid, FindsTheSameNearestPointsAsBruteForce) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> lattice(0, 6);
+  for (const bool on_lattice : {false, true}) {
+    std::vector<Vec<2>> xy;
+    xy.reserve(400);
+    for (int i = 0; i < 400; ++i)
+      xy.push_back(on_lattice ? Vec<2>(lattice(rng), lattice(rng) * 0.5) : Vec<2>(u(rng), u(rng)));
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t i = 0; i < xy.size(); i += 2) ids.push_back(i);
+    ids.push_back(4);  // an id listed twice is found twice
+    const PointGrid grid(xy, ids);
+    std::vector<PointGrid::Hit> hits;
+    for (int t = 0; t < 200; ++t) {
+      const Vec<2> q = (t % 10 == 0 ? 30.0 : 1.5) * Vec<2>(u(rng), u(rng));
+      for (const std::size_t k : {1, 5, 64, 1000}) {
+        const std::uint32_t skip_below = t % 3 == 0 ? 100 : 0;
+        grid.nearest(q, k, hits, [&](std::uint32_t id) { return id >= skip_below; });
+        ASSERT_EQ(hits, brute_nearest(xy, ids, q, k, skip_below)) << "query " << t << " k " << k;
+      }
+    }
+  }
+}
+
+TEST(PointGrid, AllPointsOnOneLineOrOnePlace) {
+  const std::vector<Vec<2>> xy{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 0}};
+  const PointGrid line(xy, std::vector<std::uint32_t>{0, 1, 2, 3, 4});
+  std::vector<PointGrid::Hit> hits;
+  line.nearest({2.9, 5}, 2, hits, [](std::uint32_t) { return true; });
+  EXPECT_EQ(hits, brute_nearest(xy, {0, 1, 2, 3, 4}, {2.9, 5}, 2, 0));
+  const PointGrid place(xy, std::vector<std::uint32_t>{3, 4});
+  place.nearest({0, 0}, 3, hits, [](std::uint32_t) { return true; });
+  EXPECT_EQ(hits.size(), 2u);
+  const PointGrid none(xy, std::vector<std::uint32_t>{});
+  none.nearest({0, 0}, 3, hits, [](std::uint32_t) { return true; });
+  EXPECT_TRUE(hits.empty());
+}
+
+}  // namespace
+}  // namespace cdf
