@@ -63,29 +63,68 @@ void write_mesh_vtu(const PolygonMesh& mesh, std::span<const double> wall_distan
 
 void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
                          std::vector<std::array<std::uint32_t, 3>>& out) {
-  std::vector<std::uint32_t> ring(mesh.polygon_nodes.begin() + mesh.polygon_begin[polygon],
-                                  mesh.polygon_nodes.begin() + mesh.polygon_begin[polygon + 1]);
-  if (ring.size() < 3) return;
-  const auto at = [&](std::size_t i) -> const Vec<2>& { return mesh.nodes[ring[i]]; };
-  for (std::size_t n = ring.size(); n > 3; n = ring.size()) {
-    std::size_t ear = n;
-    for (std::size_t i = 0; i < n && ear == n; ++i) {
-      const std::size_t u = (i + n - 1) % n, w = (i + 1) % n;
-      if (orient(at(u), at(i), at(w)) <= 0) continue;
-      bool empty = true;
-      for (std::size_t j = 0; j < n && empty; ++j) {
-        if (j == u || j == i || j == w) continue;
-        empty = !(orient(at(u), at(i), at(j)) >= 0 && orient(at(i), at(w), at(j)) >= 0 &&
-                  orient(at(w), at(u), at(j)) >= 0);
-      }
-      if (empty) ear = i;
-    }
-    // A simple polygon always has an ear; the fallback only guards against a broken invariant.
-    if (ear == n) ear = 1;
-    out.push_back({ring[(ear + n - 1) % n], ring[ear], ring[(ear + 1) % n]});
-    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(ear));
+  const std::uint32_t first = mesh.polygon_begin[polygon];
+  const std::uint32_t n = mesh.polygon_begin[polygon + 1] - first;
+  if (n < 3) return;
+  const auto node = [&](std::uint32_t i) { return mesh.polygon_nodes[first + i]; };
+  const auto at = [&](std::uint32_t i) -> const Vec<2>& { return mesh.nodes[node(i)]; };
+  // The ring as a linked list, walked once around and resumed after each ear: a restart from
+  // the first corner with every corner tested against every ear made large polygons cubic.
+  std::vector<std::uint32_t> prev(n), next(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    prev[i] = (i + n - 1) % n;
+    next[i] = (i + 1) % n;
   }
-  out.push_back({ring[0], ring[1], ring[2]});
+  const auto turns_left = [&](std::uint32_t i) {
+    return orient(at(prev[i]), at(i), at(next[i])) > 0;
+  };
+  // Only a corner that does not turn left can lie in an ear of a simple polygon, and a corner
+  // changes only when a neighbour is clipped: the list of such corners only shrinks.
+  std::vector<char> reflex(n);
+  std::vector<std::uint32_t> concave;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    reflex[i] = !turns_left(i);
+    if (reflex[i]) concave.push_back(i);
+  }
+  const auto is_ear = [&](std::uint32_t i) {
+    if (reflex[i]) return false;
+    const std::uint32_t u = prev[i], w = next[i];
+    const Vec<2>&a = at(u), &b = at(i), &c = at(w);
+    const Vec<2> lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+    return std::none_of(concave.begin(), concave.end(), [&](std::uint32_t j) {
+      if (!reflex[j] || j == u || j == w) return false;
+      const Vec<2>& p = at(j);
+      if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) return false;
+      return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
+    });
+  };
+  std::uint32_t i = 0, left = n, misses = 0, stale = 0;
+  while (left > 3) {
+    // A simple polygon always has an ear; clipping without one only guards a broken invariant.
+    if (!is_ear(i) && ++misses <= left) {
+      i = next[i];
+      continue;
+    }
+    out.push_back({node(prev[i]), node(i), node(next[i])});
+    stale += reflex[i];
+    reflex[i] = 0;
+    next[prev[i]] = next[i];
+    prev[next[i]] = prev[i];
+    for (const std::uint32_t j : {prev[i], next[i]}) {
+      if (reflex[j] && turns_left(j)) {
+        reflex[j] = 0;
+        ++stale;
+      }
+    }
+    if (2 * std::size_t{stale} > concave.size()) {
+      std::erase_if(concave, [&](std::uint32_t j) { return !reflex[j]; });
+      stale = 0;
+    }
+    i = prev[i];
+    --left;
+    misses = 0;
+  }
+  out.push_back({node(prev[i]), node(i), node(next[i])});
 }
 
 void write_mesh_msh(const PolygonMesh& mesh, std::ostream& stream) {
