@@ -66,6 +66,11 @@ void Progress::finish(std::size_t leaves) {
   const double t = elapsed();
   if (t >= 1 || shown_)
     std::fprintf(stderr, "\rcdfmesh: %s, %zu leaves, %.1f s, done\n", what_.c_str(), leaves, t);
+  shown_ = false;
+}
+
+Progress::~Progress() {
+  if (shown_) std::fputc('\n', stderr);
 }
 
 }  // namespace cdf::app

@@ -30,10 +30,14 @@ long get_whole(const po::variables_map& vm, const char* name, long fallback, lon
 int get_dim(const po::variables_map& vm);
 
 /// Prints "cdfmesh: WHAT, N leaves, T s" on stderr, at most a few times a second, once the work
-/// has run over a second; finish() ends the line.
+/// has run over a second; finish() ends the line, and so does an error that cuts the work
+/// short, so that its message starts a line of its own.
 class Progress {
  public:
   explicit Progress(std::string what) : what_(std::move(what)) {}
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  ~Progress();
   void operator()(std::size_t leaves);
   void finish(std::size_t leaves);
 
@@ -42,7 +46,7 @@ class Progress {
   std::string what_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double last_ = 0;
-  bool shown_ = false;
+  bool shown_ = false;  ///< a line is open
 };
 
 }  // namespace cdf::app

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "core/text_fields.h"
 
 namespace cdf {
 namespace {
@@ -82,7 +83,7 @@ PointSet<3> sample_surface(const TriangleMesh& mesh, double spacing, std::size_t
   CountingSink counter{max_points};
   for_each_sample(mesh, spacing, counter);
   if (counter.full())
-    throw InputError("--spacing " + std::to_string(spacing) + " would sample more than " +
+    throw InputError("--spacing " + format_real(spacing, 6) + " would sample more than " +
                      std::to_string(max_points) + " surface points; raise the spacing");
   if (counter.count == 0) throw InputError("the mesh has no triangles to sample");
   std::vector<Vec<3>> points;

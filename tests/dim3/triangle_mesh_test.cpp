@@ -190,7 +190,7 @@ TEST(TriangleMesh, SamplesCoverBoxesWingsAndSlivers) {
 TEST(TriangleMesh, RefusesASpacingThatWouldExhaustMemory) {
   const TriangleMesh box = box_mesh(Vec<3>(0, 0, 0), Vec<3>(1, 1, 1));
   EXPECT_EQ(error_of([&] { sample_surface(box, 1e-300); }),
-            "--spacing 0.000000 would sample more than 134217728 surface points; raise the "
+            "--spacing 1e-300 would sample more than 134217728 surface points; raise the "
             "spacing");
   EXPECT_NE(error_of([&] { sample_surface(box, std::nan("")); }), "no error");
   EXPECT_NE(error_of([&] { sample_surface(box, 0); }), "no error");
