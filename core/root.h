@@ -9,6 +9,7 @@ namespace cdf {
 
 /// @param max_level the largest distance level (0 when there are none)
 /// @pre !points.empty()
+/// @throw InputError when the points span more than a finite cube can hold
 template <int D>
 Cube<D> default_root(const PointSet<D>& points, double max_level);
 

@@ -97,6 +97,9 @@ bad "inf" "inf.txt:2: 'inf' is not a finite number" $(field --points "$work/inf.
 bad "control character" "control.txt:2: '1\\\\x0b5' is not a number" $(field --points "$work/control.txt" --min-leaf 0.1)
 bad "column count" "columns.txt:2: 4 fields" $(field --points "$work/columns.txt" --min-leaf 0.1)
 bad "empty point set" "empty.txt: no points" $(field --points "$work/empty.txt" --min-leaf 0.1)
+printf -- '-1e308 0\n1e308 0\n0 1\n' > "$work/huge.txt"
+bad "points beyond any finite root" "span more than a finite root" $(field --points "$work/huge.txt" --min-leaf 1e300)
+bad "voronoi beyond any finite root" "span more than a finite root" "voronoi" --points "$work/huge.txt" --out-edges "$work/out.csv"
 bad "degenerate root" "side must be positive" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0,0)
 bad "non-finite root" "--root: 'inf' is not a finite number" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0,inf)
 bad "root count" "--root: expected 3 numbers" $(field --points "$work/p2.txt" --min-leaf 0.1 --root 0,0)
