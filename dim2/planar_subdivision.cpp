@@ -105,13 +105,15 @@ class Subdivision {
   PolygonMesh run() {
     merge_coincident();
     drop_crossings();
-    // Every pass removes edges, except a join of nested components; after a few passes nested
-    // components are removed instead of joined, so the loop ends whatever the input.
-    for (int pass = 0;; ++pass) {
+    // Every pass removes edges, except a join of nested components; after a few joining passes
+    // nested components are removed instead of joined, so the loop ends whatever the input.
+    // Only joining passes count: bridges and pinches removed first must not use them up.
+    for (int joins = 0;;) {
       remove_hanging();
       trace_faces();
-      if (remove_bridges() || remove_pinches() || join_islands(pass < max_joining_passes)) continue;
-      break;
+      if (remove_bridges() || remove_pinches()) continue;
+      if (!join_islands(joins < max_joining_passes)) break;
+      ++joins;
     }
     return result();
   }

@@ -208,6 +208,25 @@ TEST(SurfaceMesh, ACheckerboardImageKeepsEveryComponent) {
   EXPECT_EQ(r.mesh.repairs.isolated, 0u);
 }
 
+/// Random pixels: contours of neighbouring specks cross, and the repair removes dozens of
+/// bridges and pinches, pass after pass, before components are joined. Those passes used to
+/// count against the joining passes, so every nested component was removed untried.
+TEST(SurfaceMesh, ANoiseImageKeepsEveryComponent) {
+  GrayImage noise;
+  noise.width = noise.height = 48;
+  std::minstd_rand rng(1);
+  for (int i = 0; i < noise.width * noise.height; ++i)
+    noise.gray.push_back((rng() >> 16) & 1 ? 255 : 0);
+  SurfaceJob job;
+  job.levels = {1, 2, 4};
+  job.min_leaf = 0.5;
+  const SurfaceMesh r = mesh_surface(image_surface(noise, {127, false}, "noise"), job);
+  expect_sound(r, job.min_leaf);
+  EXPECT_GT(r.mesh.repairs.bridge + r.mesh.repairs.pinch, 16u);
+  EXPECT_GT(r.mesh.repairs.hole, 0u);
+  EXPECT_EQ(r.mesh.repairs.island, 0u);
+}
+
 TEST(SurfaceMesh, BadInputIsRefused) {
   SurfaceJob job;
   job.levels = {0, 1, 2};
