@@ -316,20 +316,47 @@ class Subdivision {
         pos_[out_[i]] = i - out_begin_[v];
   }
 
+  /// The faces, numbered by their lowest half-edge (which starts each walk). After a pass that
+  /// only removed edges, only the faces that lost an edge are walked again: a face no removed
+  /// edge touched is the same cycle, so re-walking every face each pass made long chains of
+  /// repairs quadratic.
   void trace_faces() {
     order_half_edges();
     const std::size_t halves = 2 * edges_.size();
-    face_.assign(halves, none);
-    face_first_.clear();
-    bounded_.clear();
+    const bool incremental = traced_alive_.size() == edges_.size();
+    std::vector<char> dirty(face_first_.size(), 0);
+    if (incremental) {
+      for (std::uint32_t e = 0; e < edges_.size(); ++e)
+        if (traced_alive_[e] && !alive_[e]) dirty[face_[2 * e]] = dirty[face_[2 * e + 1]] = 1;
+    }
+    // Kept faces by their first half-edge, walked faces appended after them.
+    std::vector<std::uint32_t> starts(halves, none);  // half-edge -> face starting there
+    std::vector<std::uint32_t> first, old_id;
+    std::vector<char> bounded, pinch_free;
+    for (std::uint32_t f = 0; f < face_first_.size() && incremental; ++f) {
+      if (dirty[f]) continue;
+      starts[face_first_[f]] = static_cast<std::uint32_t>(first.size());
+      first.push_back(face_first_[f]);
+      old_id.push_back(f);
+      bounded.push_back(bounded_[f]);
+      pinch_free.push_back(pinch_free_[f]);
+    }
+    const auto kept = static_cast<std::uint32_t>(first.size());
+    std::vector<std::uint32_t> face(halves, none);
+    for (std::uint32_t h = 0; h < halves && incremental; ++h)
+      if (alive_[h / 2] && !dirty[face_[h]]) face[h] = face_[h];  // an old number, for now
+    std::vector<char> walked(halves, 0);
     for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
-      if (!alive_[h0 / 2] || face_[h0] != none) continue;
-      const auto f = static_cast<std::uint32_t>(face_first_.size());
-      face_first_.push_back(h0);
+      if (!alive_[h0 / 2] || walked[h0] || face[h0] != none) continue;
+      const auto f = static_cast<std::uint32_t>(first.size());
+      starts[h0] = f;
+      first.push_back(h0);
+      pinch_free.push_back(0);
       std::uint32_t low = h0, before_low = none, previous = none;
       std::uint32_t h = h0;
       do {
-        face_[h] = f;
+        walked[h] = 1;
+        face[h] = f;
         if (h != h0 && lexicographically_less(origin(h), origin(low))) {
           low = h;
           before_low = previous;
@@ -339,8 +366,28 @@ class Subdivision {
       } while (h != h0);
       if (before_low == none) before_low = previous;
       // At its lowest-leftmost node a bounded face turns left; the outer face turns right.
-      bounded_.push_back(orient(xy_[origin(before_low)], xy_[origin(low)], xy_[dest(low)]) > 0);
+      bounded.push_back(orient(xy_[origin(before_low)], xy_[origin(low)], xy_[dest(low)]) > 0);
     }
+    // Number the faces by their first half-edge, as one walk over all of them would.
+    std::vector<std::uint32_t> number(first.size()), number_of_old(face_first_.size(), none);
+    face_first_.clear();
+    bounded_.clear();
+    pinch_free_.clear();
+    for (std::uint32_t h = 0; h < halves; ++h) {
+      const std::uint32_t f = starts[h];
+      if (f == none) continue;
+      number[f] = static_cast<std::uint32_t>(face_first_.size());
+      if (f < kept) number_of_old[old_id[f]] = number[f];
+      face_first_.push_back(h);
+      bounded_.push_back(bounded[f]);
+      pinch_free_.push_back(pinch_free[f]);
+    }
+    for (std::uint32_t h = 0; h < halves; ++h) {
+      if (face[h] == none) continue;
+      face[h] = walked[h] ? number[face[h]] : number_of_old[face[h]];
+    }
+    face_ = std::move(face);
+    traced_alive_ = alive_;
   }
 
   /// The half-edge after h along its face (the face on h's left).
@@ -374,7 +421,7 @@ class Subdivision {
     std::vector<std::uint32_t> seen(xy_.size(), none);
     bool any = false;
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-      if (!bounded_[f]) continue;
+      if (!bounded_[f] || pinch_free_[f]) continue;
       const std::uint32_t h0 = face_first_[f];
       std::uint32_t h = h0, pinch = none;
       do {
@@ -385,7 +432,10 @@ class Subdivision {
         seen[origin(h)] = f;
         h = next(h);
       } while (h != h0);
-      if (pinch == none) continue;
+      if (pinch == none) {
+        pinch_free_[f] = 1;  // until it loses an edge
+        continue;
+      }
       std::uint32_t worst = none;
       h = h0;
       do {
@@ -433,6 +483,7 @@ class Subdivision {
   /// split the face with a hole into two. Components none reaches are removed only when a pass
   /// joins none (or joining has gone on for too many passes).
   bool join_islands(bool join) {
+    if (std::count(bounded_.begin(), bounded_.end(), 0) < 2) return false;  // one component
     DisjointSets components(xy_.size());
     for (std::uint32_t e = 0; e < edges_.size(); ++e)
       if (alive_[e]) components.join_under(edges_[e].b, edges_[e].a);
@@ -612,6 +663,8 @@ class Subdivision {
   std::vector<std::uint32_t> out_begin_, out_, pos_, face_, face_first_;
   std::size_t ordered_halves_ = 0;  ///< half-edges below this number are in out_'s order
   std::vector<char> bounded_;
+  std::vector<char> pinch_free_;    ///< faces walked by remove_pinches without finding a pinch
+  std::vector<char> traced_alive_;  ///< alive_ when the faces were last traced
   Repairs repairs_;
 };
 
