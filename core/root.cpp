@@ -18,7 +18,7 @@ Cube<D> default_root(const PointSet<D>& points, double max_level) {
   // A single point (or coincident ones) has no extent: give it a unit cell around it.
   double half = extent > 0 ? 0.55 * extent : 0.5;
   half += max_level;
-  const Cube<D> root{centre - Vec<D>::Constant(half), 2 * half};
+  Cube<D> root{centre - Vec<D>::Constant(half), 2 * half};
   if (!root.lo.allFinite() || !std::isfinite(root.side) ||
       !(root.lo.array() + root.side).allFinite())
     throw InputError("the points span more than a finite root can hold (extent " +

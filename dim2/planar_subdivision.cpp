@@ -327,7 +327,8 @@ class Subdivision {
     std::vector<char> dirty(face_first_.size(), 0);
     if (incremental) {
       for (std::uint32_t e = 0; e < edges_.size(); ++e)
-        if (traced_alive_[e] && !alive_[e]) dirty[face_[2 * e]] = dirty[face_[2 * e + 1]] = 1;
+        if (traced_alive_[e] && !alive_[e])
+          dirty[face_[2 * std::size_t{e}]] = dirty[face_[2 * std::size_t{e} + 1]] = 1;
     }
     // Kept faces by their first half-edge, walked faces appended after them.
     std::vector<std::uint32_t> starts(halves, none);  // half-edge -> face starting there
