@@ -1,11 +1,15 @@
 /// Each thesis surface case end to end in one process (thesis Chapter 5 reports 12-22 s per
-/// case), with the seconds of every phase as counters averaged over the iterations.
+/// case), with the seconds of every phase as counters averaged over the iterations; and two
+/// hostile images, thousands of components nested in one another, whose planar repair was
+/// once quadratic.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
 #include <map>
+#include <random>
 
 #include "algorithms/cases.h"
+#include "dim2/image_surface.h"
 
 namespace {
 
@@ -27,7 +31,46 @@ void surface_case(benchmark::State& state, const std::string& name) {
   state.counters["polygons"] = double(polygons);
 }
 
+/// A thick checkerboard (every black pixel its own component) or random pixels.
+cdf::GrayImage hostile_image(bool checkerboard, int side) {
+  cdf::GrayImage image;
+  image.width = image.height = side;
+  std::minstd_rand rng(1);
+  for (int row = 0; row < side; ++row)
+    for (int column = 0; column < side; ++column)
+      image.gray.push_back((checkerboard ? (row + column) % 2 : (rng() >> 16) & 1) ? 255 : 0);
+  return image;
+}
+
+void hostile_image_case(benchmark::State& state, bool checkerboard) {
+  const auto side = static_cast<int>(state.range(0));
+  const cdf::Surface surface = cdf::image_surface(
+      hostile_image(checkerboard, side), {127, checkerboard}, checkerboard ? "board" : "noise");
+  cdf::SurfaceJob job;
+  job.levels = checkerboard ? std::vector<double>{1, 2, 3} : std::vector<double>{1, 2, 4};
+  job.min_leaf = 0.5;
+  std::size_t islands = 0;
+  double polygons_seconds = 0;
+  for (auto _ : state) {
+    const cdf::SurfaceMesh r = cdf::mesh_surface(surface, job);
+    for (const auto& [phase, seconds] : r.seconds)
+      if (phase == "polygons") polygons_seconds += seconds;
+    islands = r.mesh.repairs.island;
+    benchmark::DoNotOptimize(r.mesh.polygon_nodes.data());
+  }
+  state.counters["polygons_ms"] = benchmark::Counter(1e3 * polygons_seconds / state.iterations());
+  state.counters["islands_removed"] = double(islands);
+}
+
 const bool registered = [] {
+  benchmark::RegisterBenchmark("BM_HostileImage/checkerboard-thick", hostile_image_case, true)
+      ->Arg(64)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark("BM_HostileImage/noise", hostile_image_case, false)
+      ->Arg(128)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (const auto& [name, description] : cdf::list_surface_cases())
     benchmark::RegisterBenchmark(("BM_SurfaceCase/" + name).c_str(), surface_case, name)
         ->Unit(benchmark::kMillisecond)
