@@ -318,23 +318,61 @@ class Subdivision {
 
   /// The faces, numbered by their lowest half-edge (which starts each walk). After a pass that
   /// only removed edges, only the faces that lost an edge are walked again: a face no removed
-  /// edge touched is the same cycle, so re-walking every face each pass made long chains of
+  /// edge touched is the same cycle, and re-walking every face each pass made long chains of
   /// repairs quadratic.
   void trace_faces() {
     order_half_edges();
-    const std::size_t halves = 2 * edges_.size();
-    const bool incremental = traced_alive_.size() == edges_.size();
-    std::vector<char> dirty(face_first_.size(), 0);
-    if (incremental) {
-      for (std::uint32_t e = 0; e < edges_.size(); ++e)
-        if (traced_alive_[e] && !alive_[e])
-          dirty[face_[2 * std::size_t{e}]] = dirty[face_[2 * std::size_t{e} + 1]] = 1;
+    if (traced_alive_.size() == edges_.size()) {
+      retrace_changed_faces();
+    } else {
+      trace_all_faces();
     }
+    traced_alive_ = alive_;
+  }
+
+  /// Walks the face from h0, numbering its half-edges f; whether it is bounded.
+  bool walk_face(std::uint32_t h0, std::uint32_t f, std::vector<std::uint32_t>& face) const {
+    std::uint32_t low = h0, before_low = none, previous = none;
+    std::uint32_t h = h0;
+    do {
+      face[h] = f;
+      if (h != h0 && lexicographically_less(origin(h), origin(low))) {
+        low = h;
+        before_low = previous;
+      }
+      previous = h;
+      h = next(h);
+    } while (h != h0);
+    if (before_low == none) before_low = previous;
+    // At its lowest-leftmost node a bounded face turns left; the outer face turns right.
+    return orient(xy_[origin(before_low)], xy_[origin(low)], xy_[dest(low)]) > 0;
+  }
+
+  void trace_all_faces() {
+    const std::size_t halves = 2 * edges_.size();
+    face_.assign(halves, none);
+    face_first_.clear();
+    bounded_.clear();
+    for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
+      if (!alive_[h0 / 2] || face_[h0] != none) continue;
+      const auto f = static_cast<std::uint32_t>(face_first_.size());
+      face_first_.push_back(h0);
+      bounded_.push_back(walk_face(h0, f, face_));
+    }
+    pinch_free_.assign(face_first_.size(), 0);
+  }
+
+  void retrace_changed_faces() {
+    const std::size_t halves = 2 * edges_.size();
+    std::vector<char> dirty(face_first_.size(), 0);
+    for (std::uint32_t e = 0; e < edges_.size(); ++e)
+      if (traced_alive_[e] && !alive_[e])
+        dirty[face_[2 * std::size_t{e}]] = dirty[face_[2 * std::size_t{e} + 1]] = 1;
     // Kept faces by their first half-edge, walked faces appended after them.
     std::vector<std::uint32_t> starts(halves, none);  // half-edge -> face starting there
     std::vector<std::uint32_t> first, old_id;
     std::vector<char> bounded, pinch_free;
-    for (std::uint32_t f = 0; f < face_first_.size() && incremental; ++f) {
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
       if (dirty[f]) continue;
       starts[face_first_[f]] = static_cast<std::uint32_t>(first.size());
       first.push_back(face_first_[f]);
@@ -343,34 +381,21 @@ class Subdivision {
       pinch_free.push_back(pinch_free_[f]);
     }
     const auto kept = static_cast<std::uint32_t>(first.size());
+    const auto old_count = static_cast<std::uint32_t>(face_first_.size());
+    // Kept half-edges hold their old face numbers for now, walked ones old_count and up.
     std::vector<std::uint32_t> face(halves, none);
-    for (std::uint32_t h = 0; h < halves && incremental; ++h)
-      if (alive_[h / 2] && !dirty[face_[h]]) face[h] = face_[h];  // an old number, for now
-    std::vector<char> walked(halves, 0);
+    for (std::uint32_t h = 0; h < halves; ++h)
+      if (alive_[h / 2] && !dirty[face_[h]]) face[h] = face_[h];
     for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
-      if (!alive_[h0 / 2] || walked[h0] || face[h0] != none) continue;
-      const auto f = static_cast<std::uint32_t>(first.size());
-      starts[h0] = f;
+      if (!alive_[h0 / 2] || face[h0] != none) continue;
+      starts[h0] = static_cast<std::uint32_t>(first.size());
+      const std::uint32_t f = old_count + static_cast<std::uint32_t>(first.size() - kept);
       first.push_back(h0);
       pinch_free.push_back(0);
-      std::uint32_t low = h0, before_low = none, previous = none;
-      std::uint32_t h = h0;
-      do {
-        walked[h] = 1;
-        face[h] = f;
-        if (h != h0 && lexicographically_less(origin(h), origin(low))) {
-          low = h;
-          before_low = previous;
-        }
-        previous = h;
-        h = next(h);
-      } while (h != h0);
-      if (before_low == none) before_low = previous;
-      // At its lowest-leftmost node a bounded face turns left; the outer face turns right.
-      bounded.push_back(orient(xy_[origin(before_low)], xy_[origin(low)], xy_[dest(low)]) > 0);
+      bounded.push_back(walk_face(h0, f, face));
     }
-    // Number the faces by their first half-edge, as one walk over all of them would.
-    std::vector<std::uint32_t> number(first.size()), number_of_old(face_first_.size(), none);
+    // Numbered by their first half-edge, as trace_all_faces numbers them.
+    std::vector<std::uint32_t> number(first.size()), number_of_old(old_count, none);
     face_first_.clear();
     bounded_.clear();
     pinch_free_.clear();
@@ -385,10 +410,9 @@ class Subdivision {
     }
     for (std::uint32_t h = 0; h < halves; ++h) {
       if (face[h] == none) continue;
-      face[h] = walked[h] ? number[face[h]] : number_of_old[face[h]];
+      face[h] = face[h] >= old_count ? number[face[h] - old_count + kept] : number_of_old[face[h]];
     }
     face_ = std::move(face);
-    traced_alive_ = alive_;
   }
 
   /// The half-edge after h along its face (the face on h's left).
