@@ -370,17 +370,16 @@ class Subdivision {
         dirty[face_[2 * std::size_t{e}]] = dirty[face_[2 * std::size_t{e} + 1]] = 1;
     // Kept faces by their first half-edge, walked faces appended after them.
     std::vector<std::uint32_t> starts(halves, none);  // half-edge -> face starting there
-    std::vector<std::uint32_t> first, old_id;
+    std::vector<std::uint32_t> old_id;
     std::vector<char> bounded, pinch_free;
     for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
       if (dirty[f]) continue;
-      starts[face_first_[f]] = static_cast<std::uint32_t>(first.size());
-      first.push_back(face_first_[f]);
+      starts[face_first_[f]] = static_cast<std::uint32_t>(bounded.size());
       old_id.push_back(f);
       bounded.push_back(bounded_[f]);
       pinch_free.push_back(pinch_free_[f]);
     }
-    const auto kept = static_cast<std::uint32_t>(first.size());
+    const auto kept = static_cast<std::uint32_t>(bounded.size());
     const auto old_count = static_cast<std::uint32_t>(face_first_.size());
     // Kept half-edges hold their old face numbers for now, walked ones old_count and up.
     std::vector<std::uint32_t> face(halves, none);
@@ -388,14 +387,13 @@ class Subdivision {
       if (alive_[h / 2] && !dirty[face_[h]]) face[h] = face_[h];
     for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
       if (!alive_[h0 / 2] || face[h0] != none) continue;
-      starts[h0] = static_cast<std::uint32_t>(first.size());
-      const std::uint32_t f = old_count + static_cast<std::uint32_t>(first.size() - kept);
-      first.push_back(h0);
+      const auto f = static_cast<std::uint32_t>(bounded.size());
+      starts[h0] = f;
       pinch_free.push_back(0);
-      bounded.push_back(walk_face(h0, f, face));
+      bounded.push_back(walk_face(h0, old_count + f - kept, face));
     }
     // Numbered by their first half-edge, as trace_all_faces numbers them.
-    std::vector<std::uint32_t> number(first.size()), number_of_old(old_count, none);
+    std::vector<std::uint32_t> number(bounded.size()), number_of_old(old_count, none);
     face_first_.clear();
     bounded_.clear();
     pinch_free_.clear();
