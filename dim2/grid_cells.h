@@ -1,0 +1,43 @@
+/// @file
+/// The square cells of a uniform grid over a box, numbered row by row: the geometry that
+/// EdgeGrid, BoxGrid and PointGrid share.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+
+#include "core/box.h"
+
+namespace cdf {
+
+class GridCells {
+ public:
+  /// Cells of the given side over `bounds`; one cell of side 1 if the side is not positive
+  /// (every point the same).
+  GridCells(const Box<2>& bounds, double side) : lo_(bounds.lo) {
+    inverse_ = side > 0 ? 1 / side : 1;
+    const Vec<2> extent = (bounds.hi - bounds.lo).cwiseMax(0.0);
+    for (int i = 0; i < 2; ++i)
+      count_[i] = 1 + static_cast<int>(std::min(extent[i] * inverse_, 1e9));
+  }
+
+  /// The column (axis 0) or row (axis 1) holding coordinate x, clamped to the grid.
+  int of(double x, int axis) const {
+    const int c = static_cast<int>(std::clamp((x - lo_[axis]) * inverse_, -1.0, 1e9));
+    return std::clamp(c, 0, count_[axis] - 1);
+  }
+  std::size_t index(int column, int row) const { return std::size_t(row) * count_[0] + column; }
+  std::size_t index(const Vec<2>& p) const { return index(of(p.x(), 0), of(p.y(), 1)); }
+  std::size_t size() const { return std::size_t(count_[0]) * count_[1]; }
+  int count(int axis) const { return count_[axis]; }
+  double side() const { return 1 / inverse_; }
+  /// Where column or row c begins along the axis.
+  double start(int c, int axis) const { return lo_[axis] + c / inverse_; }
+
+ private:
+  Vec<2> lo_;
+  double inverse_;
+  int count_[2];
+};
+
+}  // namespace cdf
