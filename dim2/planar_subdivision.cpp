@@ -517,7 +517,6 @@ class Subdivision {
       component_of_face[f] = c;
       if (!bounded_[f]) outer.push_back(f);
     }
-    if (outer.size() < 2) return false;
     // The bounded faces' rings in one flat array: ring f is ring_nodes[ring_begin[f], [f + 1]).
     std::vector<std::uint32_t> ring_nodes, ring_begin(face_first_.size() + 1, 0);
     std::vector<Box<2>> boxes(face_first_.size());
@@ -561,9 +560,8 @@ class Subdivision {
         }
       }
       if (around == none) continue;
-      auto near = ring_grids.find(around);
-      if (near == ring_grids.end()) near = ring_grids.try_emplace(around, xy_, ring(around)).first;
-      if (join && bridge_twice(island, near->second, grid)) {
+      const PointGrid& near = ring_grids.try_emplace(around, xy_, ring(around)).first->second;
+      if (join && bridge_twice(island, near, grid)) {
         joined = true;
       } else {
         stranded.push_back(component_of_face[o]);
