@@ -17,6 +17,16 @@ struct Box {
 
   /// A cube with lower corner `lo` and edge length `side`.
   static Box cube(const Vec<D>& lo, double side) { return {lo, lo + Vec<D>::Constant(side)}; }
+  /// The smallest box holding xy[i] for every i in `ids`. @pre ids is not empty
+  template <class Points, class Ids>
+  static Box around(const Points& xy, const Ids& ids) {
+    Box b{xy[*ids.begin()], xy[*ids.begin()]};
+    for (const auto i : ids) {
+      b.lo = b.lo.cwiseMin(xy[i]);
+      b.hi = b.hi.cwiseMax(xy[i]);
+    }
+    return b;
+  }
   bool contains(const Vec<D>& x) const {
     return (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
   }

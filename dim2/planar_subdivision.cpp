@@ -521,23 +521,17 @@ class Subdivision {
     std::vector<std::uint32_t> ring_nodes, ring_begin(face_first_.size() + 1, 0);
     std::vector<Box<2>> boxes(face_first_.size());
     BoxGrid faces(bounds_of_used_nodes(), face_first_.size());
-    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-      const std::size_t first = ring_nodes.size();
-      if (bounded_[f]) append_face_nodes(f, ring_nodes);
-      ring_begin[f + 1] = static_cast<std::uint32_t>(ring_nodes.size());
-      if (!bounded_[f]) continue;
-      Box<2>& box = boxes[f];
-      box = {xy_[ring_nodes[first]], xy_[ring_nodes[first]]};
-      for (std::size_t i = first; i < ring_nodes.size(); ++i) {
-        box.lo = box.lo.cwiseMin(xy_[ring_nodes[i]]);
-        box.hi = box.hi.cwiseMax(xy_[ring_nodes[i]]);
-      }
-      faces.insert(f, box);
-    }
     const auto ring = [&](std::uint32_t f) {
       return std::span<const std::uint32_t>(ring_nodes.data() + ring_begin[f],
                                             ring_begin[f + 1] - ring_begin[f]);
     };
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      if (bounded_[f]) append_face_nodes(f, ring_nodes);
+      ring_begin[f + 1] = static_cast<std::uint32_t>(ring_nodes.size());
+      if (!bounded_[f]) continue;
+      boxes[f] = Box<2>::around(xy_, ring(f));
+      faces.insert(f, boxes[f]);
+    }
     const EdgesByComponent edges_of(*this, components);
     EdgeGrid grid = grid_of_nodes(edges_.size(), 0);
     for (std::uint32_t e = 0; e < edges_.size(); ++e)

@@ -65,11 +65,7 @@ class PointGrid {
   /// About one point per cell, at most 1024 cells along an axis.
   static GridCells cells_for(std::span<const Vec<2>> xy, std::span<const std::uint32_t> ids) {
     if (ids.empty()) return {{Vec<2>::Zero(), Vec<2>::Ones()}, 1};
-    Box<2> b{xy[ids[0]], xy[ids[0]]};
-    for (const std::uint32_t id : ids) {
-      b.lo = b.lo.cwiseMin(xy[id]);
-      b.hi = b.hi.cwiseMax(xy[id]);
-    }
+    const Box<2> b = Box<2>::around(xy, ids);
     const Vec<2> extent = b.hi - b.lo;
     return {b,
             std::max(std::sqrt(extent.prod() / double(ids.size() + 1)), extent.maxCoeff() / 1024)};
