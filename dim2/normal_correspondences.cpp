@@ -58,14 +58,21 @@ class FloodFill {
   FloodFill(const ContourSetting& s, const MeshGraph& graph)
       : s_(s),
         graph_(graph),
-        stamp_(s.adjacency.size(), 0),
         mine_(s.field.points().size(), 0),
         node_begin_(s.adjacency.size() + 1, 0) {
+    std::vector<double> level2(s.levels.size());
+    for (std::size_t k = 0; k < level2.size(); ++k) level2[k] = s.levels[k] * s.levels[k];
     boxes_.reserve(s.adjacency.size());
     bounds_.reserve(s.adjacency.size());
+    leaves_.reserve(s.adjacency.size());
     for (const NodeId id : s.adjacency.leaves()) {
+      const double dmin2 = s.field.dmin2(id), dmax2 = s.field.dmax2(id);
       boxes_.push_back(s.field.tree().box(id));
-      bounds_.push_back({s.field.dmin2(id), s.field.dmax2(id)});
+      bounds_.push_back({dmin2, dmax2});
+      // dmin2 <= level2[k] exactly for k >= first, level2[k] <= dmax2 for k <= last.
+      const auto first = std::lower_bound(level2.begin(), level2.end(), dmin2) - level2.begin();
+      const auto last = std::upper_bound(level2.begin(), level2.end(), dmax2) - level2.begin() - 1;
+      leaves_.push_back({0, static_cast<std::int32_t>(first), static_cast<std::int32_t>(last)});
     }
     for (std::uint32_t n = 0; n < graph.size(); ++n) ++node_begin_[graph.leaf_of[n] + 1];
     std::partial_sum(node_begin_.begin(), node_begin_.end(), node_begin_.begin());
@@ -76,9 +83,37 @@ class FloodFill {
   }
 
   /// The node of `target` nearest x (lowest number among ties) in the leaves reachable from
-  /// `start`, or MeshGraph::none. Leaves are visited nearest box first, and the search stops once
-  /// no box left to visit is nearer than the best node: none of them can hold a nearer one.
-  std::uint32_t nearest(std::uint32_t start, const Vec<2>& x, int target, double lo2, double hi2) {
+  /// `start` through leaves meeting the band between levels `lo` and `hi`, or MeshGraph::none.
+  std::uint32_t nearest_between(std::uint32_t start, const Vec<2>& x, int target, int lo, int hi) {
+    return search(start, x, target, [lo, hi](std::uint32_t, const LeafState& leaf) {
+      return (leaf.first <= hi) & (lo <= leaf.last);
+    });
+  }
+
+  /// The same through leaves meeting the band of squared distances [lo2, hi2].
+  std::uint32_t nearest_within(std::uint32_t start, const Vec<2>& x, int target, double lo2,
+                               double hi2) {
+    return search(start, x, target, [&](std::uint32_t b, const LeafState&) {
+      return (bounds_[b].dmin2 <= hi2) & (lo2 <= bounds_[b].dmax2);
+    });
+  }
+
+ private:
+  struct Bounds {
+    double dmin2, dmax2;
+  };
+  /// What the neighbour loop reads of a leaf, in one place: its stamp, and the levels its bounds
+  /// hold, so that a band between two levels is two integer comparisons.
+  struct LeafState {
+    std::uint32_t stamp;  ///< the last search that saw the leaf
+    std::int32_t first;   ///< the lowest level k with dmin2 <= d_k^2
+    std::int32_t last;    ///< the highest level k with d_k^2 <= dmax2
+  };
+
+  /// Leaves are visited nearest box first, and the search stops once no box left to visit is
+  /// nearer than the best node: none of them can hold a nearer one.
+  template <class InBand>
+  std::uint32_t search(std::uint32_t start, const Vec<2>& x, int target, InBand in_band) {
     ++visit_;
     for (const PointId p : s_.nearest.of(start)) mine_[index(p)] = visit_;
     const auto shares = [&](std::span<const PointId> theirs) {
@@ -87,7 +122,7 @@ class FloodFill {
     };
     queue_.clear();
     queue_.push({0.0, start});
-    stamp_[start] = visit_;
+    leaves_[start].stamp = visit_;
     std::uint32_t best = MeshGraph::none;
     double best2 = std::numeric_limits<double>::infinity();
     while (!queue_.empty() && queue_.top().d2 <= best2) {
@@ -104,12 +139,16 @@ class FloodFill {
       // The new neighbours in the band, gathered branch-free: which ones are is unpredictable.
       const auto around = s_.adjacency.neighbours_of(a);
       if (gathered_.size() < around.size()) gathered_.resize(around.size());
+      // Locals, not members: the stores below would make the compiler reload members.
+      LeafState* const state = leaves_.data();
+      std::uint32_t* const gathered = gathered_.data();
+      const std::uint32_t visit = visit_;
       std::size_t count = 0;
       for (const auto& nb : around) {
-        const Bounds& leaf = bounds_[nb.leaf];
-        gathered_[count] = nb.leaf;
-        count += (stamp_[nb.leaf] != visit_) & (leaf.dmin2 <= hi2) & (lo2 <= leaf.dmax2);
-        stamp_[nb.leaf] = visit_;
+        LeafState& leaf = state[nb.leaf];
+        gathered[count] = nb.leaf;
+        count += (leaf.stamp != visit) & in_band(nb.leaf, leaf);
+        leaf.stamp = visit;
       }
       // A leaf farther than the best node so far would never be popped: best2 only decreases.
       for (std::size_t i = 0; i < count; ++i) {
@@ -123,11 +162,6 @@ class FloodFill {
     return best;
   }
 
- private:
-  struct Bounds {
-    double dmin2, dmax2;
-  };
-
   std::uint32_t node_at(std::uint32_t leaf, int level) const {
     for (std::uint32_t i = node_begin_[leaf]; i < node_begin_[leaf + 1]; ++i)
       if (nodes_[i].first == level) return nodes_[i].second;
@@ -136,13 +170,13 @@ class FloodFill {
 
   const ContourSetting& s_;
   const MeshGraph& graph_;
-  std::vector<std::uint32_t> stamp_;  ///< leaves seen in the current search
-  std::vector<std::uint32_t> mine_;   ///< the start leaf's candidates in the current search
+  std::vector<std::uint32_t> mine_;  ///< the start leaf's candidates in the current search
   std::uint32_t visit_ = 0;
   LeafQueue queue_;                      ///< leaves to visit by box distance^2 to x
   std::vector<std::uint32_t> gathered_;  ///< neighbours of the leaf popped last
   std::vector<Box<2>> boxes_;
-  std::vector<Bounds> bounds_;  ///< apart from the boxes: the neighbour loop reads only these
+  std::vector<Bounds> bounds_;
+  std::vector<LeafState> leaves_;
   std::vector<std::uint32_t> node_begin_;  ///< leaf i's nodes: nodes_[begin[i], begin[i+1])
   std::vector<std::pair<int, std::uint32_t>> nodes_;  ///< (level, node)
 };
@@ -163,7 +197,7 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
     const Vec<2>& x = graph.xy[n];
     const std::uint32_t leaf = graph.leaf_of[n];
     int below = k - 1;
-    double hi2 = below >= 0 ? level2(k) : 0;
+    double hi2 = 0;
     if (k == merged_level) {
       hi2 = std::numeric_limits<double>::infinity();
       for (const PointId p : s.nearest.of(leaf)) hi2 = std::min(hi2, dist2<2>(x, points[p]));
@@ -171,7 +205,9 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
       while (below < last && level2(below + 1) < hi2) ++below;
     }
     if (below < 0) continue;
-    const std::uint32_t m = flood.nearest(leaf, x, below, level2(below), hi2);
+    const std::uint32_t m = k == merged_level
+                                ? flood.nearest_within(leaf, x, below, level2(below), hi2)
+                                : flood.nearest_between(leaf, x, below, below, k);
     if (m == MeshGraph::none) {
       ++result.unmatched;
       continue;
@@ -185,10 +221,9 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
     const int k = graph.level_of[n];
     if (k == merged_level || k >= last || has_child[n]) continue;
     const std::uint32_t leaf = graph.leaf_of[n];
-    std::uint32_t m = flood.nearest(leaf, graph.xy[n], k + 1, level2(k), level2(k + 1));
+    std::uint32_t m = flood.nearest_between(leaf, graph.xy[n], k + 1, k, k + 1);
     // A front that vanishes before the next level ends at the merged region it collapses into.
-    if (m == MeshGraph::none)
-      m = flood.nearest(leaf, graph.xy[n], merged_level, level2(k), level2(k + 1));
+    if (m == MeshGraph::none) m = flood.nearest_between(leaf, graph.xy[n], merged_level, k, k + 1);
     if (m == MeshGraph::none) {
       ++result.vanishing;
     } else {
