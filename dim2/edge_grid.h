@@ -20,8 +20,11 @@ class EdgeGrid {
       : cells_(bounds, cell_side(bounds, typical_length, expected)), lists_(cells_.size()) {}
 
   void insert(std::uint32_t id, const Vec<2>& a, const Vec<2>& b) {
+    const auto entry = static_cast<std::uint32_t>(ids_.size());
+    ids_.push_back(id);
+    stamp_.push_back(0);
     visit_cells(a, b, [&](std::size_t cell) {
-      lists_[cell].push_back(id);
+      lists_[cell].push_back(entry);
       return false;
     });
   }
@@ -43,11 +46,10 @@ class EdgeGrid {
   bool any_near(const Vec<2>& a, const Vec<2>& b, Pred&& pred) {
     ++visit_;
     return visit_cells(a, b, [&](std::size_t cell) {
-      for (const std::uint32_t id : lists_[cell]) {
-        if (id >= stamp_.size()) stamp_.resize(id + 1, 0);
-        if (stamp_[id] == visit_) continue;
-        stamp_[id] = visit_;
-        if (pred(id)) return true;
+      for (const std::uint32_t entry : lists_[cell]) {
+        if (stamp_[entry] == visit_) continue;
+        stamp_[entry] = visit_;
+        if (pred(ids_[entry])) return true;
       }
       return false;
     });
@@ -88,8 +90,10 @@ class EdgeGrid {
   }
 
   GridCells cells_;
-  std::vector<std::vector<std::uint32_t>> lists_;
-  std::vector<std::uint32_t> stamp_;
+  std::vector<std::vector<std::uint32_t>> lists_;  ///< per cell, entries
+  /// Per entry (one per insert), the id and the last any_near that tested it: stamps sized to
+  /// the grid's own entries, not to the largest id, so a small grid costs little.
+  std::vector<std::uint32_t> ids_, stamp_;
   std::uint32_t visit_ = 0;
 };
 
