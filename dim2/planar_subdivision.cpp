@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <numeric>
 #include <span>
@@ -109,9 +110,15 @@ class Subdivision {
     // nested components are removed instead of joined, so the loop ends whatever the input.
     // Only joining passes count: bridges and pinches removed first must not use them up.
     for (int joins = 0;;) {
+      if (edges_.size() != built_edges_) {
+        rebuild();
+      } else {
+        apply_kills();
+      }
       remove_hanging();
       trace_faces();
       if (remove_bridges() || remove_pinches()) continue;
+      number_faces();
       if (!join_islands(joins < max_joining_passes)) break;
       ++joins;
     }
@@ -239,53 +246,47 @@ class Subdivision {
     }
   }
 
-  void remove_hanging() {
-    std::vector<std::uint32_t> degree(xy_.size(), 0);
+  /// The live edges' incidences, degrees and angular orders, and a full trace next; after the
+  /// first pass only a join of nested components (which adds edges) needs it again.
+  void rebuild() {
+    const std::size_t halves = 2 * edges_.size();
+    degree_.assign(xy_.size(), 0);
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
       if (!alive_[e]) continue;
-      ++degree[edges_[e].a];
-      ++degree[edges_[e].b];
+      ++degree_[edges_[e].a];
+      ++degree_[edges_[e].b];
     }
-    // Each node's live edges, in one flat array.
-    std::vector<std::uint32_t> begin(xy_.size() + 1, 0);
-    std::partial_sum(degree.begin(), degree.end(), begin.begin() + 1);
-    std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1), incident(begin.back());
+    incident_begin_.assign(xy_.size() + 1, 0);
+    std::partial_sum(degree_.begin(), degree_.end(), incident_begin_.begin() + 1);
+    std::vector<std::uint32_t> fill(incident_begin_.begin(), incident_begin_.end() - 1);
+    incident_.resize(incident_begin_.back());
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
       if (!alive_[e]) continue;
-      incident[fill[edges_[e].a]++] = e;
-      incident[fill[edges_[e].b]++] = e;
+      incident_[fill[edges_[e].a]++] = e;
+      incident_[fill[edges_[e].b]++] = e;
     }
-    std::vector<std::uint32_t> ends;
+    order_half_edges(halves);
+    ends_.clear();
     for (std::uint32_t v = 0; v < xy_.size(); ++v)
-      if (degree[v] == 1) ends.push_back(v);
-    while (!ends.empty()) {
-      const std::uint32_t v = ends.back();
-      ends.pop_back();
-      if (degree[v] != 1) continue;
-      for (std::uint32_t i = begin[v]; i < begin[v + 1]; ++i) {
-        const std::uint32_t e = incident[i];
-        if (!alive_[e]) continue;
-        alive_[e] = 0;
-        ++repairs_.hanging;
-        const std::uint32_t w = edges_[e].a == v ? edges_[e].b : edges_[e].a;
-        --degree[v];
-        if (--degree[w] == 1) ends.push_back(w);
-      }
-    }
+      if (degree_[v] == 1) ends_.push_back(v);
+    killed_.clear();
+    seeds_.clear();
+    traced_ = false;
+    built_edges_ = edges_.size();
   }
 
-  /// Each node's live outgoing half-edges, counter-clockwise from the direction +x. Between
-  /// passes edges only die, but for joins: the last pass's order, filtered, still holds, and only
-  /// the nodes of new edges are sorted again.
-  void order_half_edges() {
-    const std::size_t halves = 2 * edges_.size();
+  /// Each node's live outgoing half-edges, counter-clockwise from the direction +x. Edges only
+  /// die between rebuilds, but for joins: the last order, filtered, still holds, and only the
+  /// nodes of new edges are sorted again.
+  void order_half_edges(std::size_t halves) {
     std::vector<std::uint32_t> begin(xy_.size() + 1, 0);
     for (std::uint32_t h = 0; h < halves; ++h)
       if (alive_[h / 2]) ++begin[origin(h) + 1];
     std::partial_sum(begin.begin(), begin.end(), begin.begin());
     std::vector<std::uint32_t> out(begin.back()), fill(begin.begin(), begin.end() - 1);
-    for (const std::uint32_t h : out_)
-      if (alive_[h / 2]) out[fill[origin(h)]++] = h;
+    for (std::uint32_t v = 0; v + 1 < out_begin_.size(); ++v)
+      for (std::uint32_t i = out_begin_[v]; i < out_begin_[v] + out_count_[v]; ++i)
+        if (alive_[out_[i] / 2]) out[fill[v]++] = out_[i];
     std::vector<char> unsorted(xy_.size(), 0);
     for (auto h = static_cast<std::uint32_t>(ordered_halves_); h < halves; ++h) {
       if (!alive_[h / 2]) continue;
@@ -308,6 +309,8 @@ class Subdivision {
                   return orient(c, p, q) > 0;
                 });
     }
+    out_count_.resize(xy_.size());
+    for (std::uint32_t v = 0; v < xy_.size(); ++v) out_count_[v] = begin[v + 1] - begin[v];
     out_begin_ = std::move(begin);
     out_ = std::move(out);
     pos_.assign(halves, none);
@@ -316,26 +319,79 @@ class Subdivision {
         pos_[out_[i]] = i - out_begin_[v];
   }
 
-  /// The faces, numbered by their lowest half-edge (which starts each walk). After a pass that
-  /// only removed edges, only the faces that lost an edge are walked again: a face no removed
-  /// edge touched is the same cycle, and re-walking every face each pass made long chains of
-  /// repairs quadratic.
-  void trace_faces() {
-    order_half_edges();
-    if (traced_alive_.size() == edges_.size()) {
-      retrace_changed_faces();
-    } else {
-      trace_all_faces();
-    }
-    traced_alive_ = alive_;
+  /// Marks e dead; its ends and faces are updated by the next apply_kills, so that the faces
+  /// a pass walks stay as traced until the pass ends.
+  void kill(std::uint32_t e) {
+    alive_[e] = 0;
+    killed_.push_back(e);
   }
 
-  /// Walks the face from h0, numbering its half-edges f; whether it is bounded.
-  bool walk_face(std::uint32_t h0, std::uint32_t f, std::vector<std::uint32_t>& face) const {
+  void apply_kills() {
+    for (const std::uint32_t e : killed_) detach(e);
+    killed_.clear();
+  }
+
+  /// Takes dead edge e out of its ends' degrees and angular orders, and its faces out of the
+  /// traced ones. The half-edge before each removed one around its node is on a face that
+  /// changed, so the retrace starts there.
+  void detach(std::uint32_t e) {
+    for (const std::uint32_t h : {2 * e, 2 * e + 1}) {
+      const std::uint32_t v = origin(h);
+      if (--degree_[v] == 1) ends_.push_back(v);
+      std::uint32_t* const around = out_.data() + out_begin_[v];
+      const std::uint32_t at = pos_[h], n = --out_count_[v];
+      for (std::uint32_t i = at; i < n; ++i) {
+        around[i] = around[i + 1];
+        pos_[around[i]] = i;
+      }
+      pos_[h] = none;
+      if (n > 0) seeds_.push_back(around[(at == 0 ? n : at) - 1]);
+      if (traced_) face_alive_[face_[h]] = 0;
+    }
+  }
+
+  /// Removes edges with an end of degree one until none is left: only nodes whose degree fell
+  /// since the last call can have become such ends.
+  void remove_hanging() {
+    while (!ends_.empty()) {
+      const std::uint32_t v = ends_.back();
+      ends_.pop_back();
+      if (degree_[v] != 1) continue;
+      for (std::uint32_t i = incident_begin_[v]; i < incident_begin_[v + 1]; ++i) {
+        const std::uint32_t e = incident_[i];
+        if (!alive_[e]) continue;
+        alive_[e] = 0;
+        ++repairs_.hanging;
+        detach(e);
+        break;
+      }
+    }
+  }
+
+  /// The faces, each with the lowest half-edge of its cycle, which starts every walk of it.
+  /// After the first trace only the faces that lost an edge are walked again, from the seeds
+  /// detach() left: re-walking every face each pass made long chains of repairs quadratic.
+  void trace_faces() {
+    fresh_faces_.clear();
+    if (!traced_) {
+      trace_all_faces();
+      traced_ = true;
+    } else {
+      retrace_changed_faces();
+    }
+    seeds_.clear();
+    assert(every_live_half_edge_on_a_live_face());
+  }
+
+  /// Walks the face from h0, numbering its half-edges f and widening `box` to its nodes;
+  /// whether it is bounded.
+  bool walk_face(std::uint32_t h0, std::uint32_t f, Box<2>& box) {
     std::uint32_t low = h0, before_low = none, previous = none;
     std::uint32_t h = h0;
     do {
-      face[h] = f;
+      face_[h] = f;
+      box.lo = box.lo.cwiseMin(xy_[origin(h)]);
+      box.hi = box.hi.cwiseMax(xy_[origin(h)]);
       if (h != h0 && lexicographically_less(origin(h), origin(low))) {
         low = h;
         before_low = previous;
@@ -348,69 +404,71 @@ class Subdivision {
     return orient(xy_[origin(before_low)], xy_[origin(low)], xy_[dest(low)]) > 0;
   }
 
+  /// A new face from its lowest half-edge h0.
+  void add_face(std::uint32_t h0) {
+    const auto f = static_cast<std::uint32_t>(face_first_.size());
+    face_first_.push_back(h0);
+    face_alive_.push_back(1);
+    pinch_free_.push_back(0);
+    Box<2> box{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};
+    bounded_.push_back(walk_face(h0, f, box));
+    face_box_.push_back(box);
+    fresh_faces_.push_back(f);
+    unchecked_faces_.push_back(f);
+  }
+
   void trace_all_faces() {
-    const std::size_t halves = 2 * edges_.size();
-    face_.assign(halves, none);
+    face_.assign(2 * edges_.size(), none);
     face_first_.clear();
+    face_alive_.clear();
     bounded_.clear();
-    for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
-      if (!alive_[h0 / 2] || face_[h0] != none) continue;
-      const auto f = static_cast<std::uint32_t>(face_first_.size());
-      face_first_.push_back(h0);
-      bounded_.push_back(walk_face(h0, f, face_));
-    }
-    pinch_free_.assign(face_first_.size(), 0);
+    pinch_free_.clear();
+    face_box_.clear();
+    unchecked_faces_.clear();
+    for (std::uint32_t h0 = 0; h0 < face_.size(); ++h0)
+      if (alive_[h0 / 2] && face_[h0] == none) add_face(h0);
   }
 
   void retrace_changed_faces() {
-    const std::size_t halves = 2 * edges_.size();
-    std::vector<char> dirty(face_first_.size(), 0);
-    for (std::uint32_t e = 0; e < edges_.size(); ++e)
-      if (traced_alive_[e] && !alive_[e])
-        dirty[face_[2 * std::size_t{e}]] = dirty[face_[2 * std::size_t{e} + 1]] = 1;
-    // Kept faces by their first half-edge, walked faces appended after them.
-    std::vector<std::uint32_t> starts(halves, none);  // half-edge -> face starting there
-    std::vector<std::uint32_t> old_id;
-    std::vector<char> bounded, pinch_free;
-    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-      if (dirty[f]) continue;
-      starts[face_first_[f]] = static_cast<std::uint32_t>(bounded.size());
-      old_id.push_back(f);
-      bounded.push_back(bounded_[f]);
-      pinch_free.push_back(pinch_free_[f]);
+    for (const std::uint32_t s : seeds_) {
+      if (!alive_[s / 2] || face_alive_[face_[s]]) continue;  // dead, or walked already
+      std::uint32_t low = s;
+      for (std::uint32_t h = next(s); h != s; h = next(h)) low = std::min(low, h);
+      add_face(low);
     }
-    const auto kept = static_cast<std::uint32_t>(bounded.size());
-    const auto old_count = static_cast<std::uint32_t>(face_first_.size());
-    // Kept half-edges hold their old face numbers for now, walked ones old_count and up.
-    std::vector<std::uint32_t> face(halves, none);
-    for (std::uint32_t h = 0; h < halves; ++h)
-      if (alive_[h / 2] && !dirty[face_[h]]) face[h] = face_[h];
-    for (std::uint32_t h0 = 0; h0 < halves; ++h0) {
-      if (!alive_[h0 / 2] || face[h0] != none) continue;
-      const auto f = static_cast<std::uint32_t>(bounded.size());
-      starts[h0] = f;
-      pinch_free.push_back(0);
-      bounded.push_back(walk_face(h0, old_count + f - kept, face));
+  }
+
+  bool every_live_half_edge_on_a_live_face() const {
+    for (std::uint32_t h = 0; h < face_.size(); ++h)
+      if (alive_[h / 2] && !face_alive_[face_[h]]) return false;
+    return true;
+  }
+
+  /// The live faces numbered in the order of their lowest half-edges, as one trace of every
+  /// face numbers them: the order joins and the output take them in.
+  void number_faces() {
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f)
+      if (face_alive_[f]) order.push_back(f);
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t f, std::uint32_t g) { return face_first_[f] < face_first_[g]; });
+    std::vector<std::uint32_t> number(face_first_.size(), none), first(order.size());
+    std::vector<char> bounded(order.size()), pinch_free(order.size());
+    std::vector<Box<2>> box(order.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) {
+      number[order[i]] = i;
+      first[i] = face_first_[order[i]];
+      bounded[i] = bounded_[order[i]];
+      pinch_free[i] = pinch_free_[order[i]];
+      box[i] = face_box_[order[i]];
     }
-    // Numbered by their first half-edge, as trace_all_faces numbers them.
-    std::vector<std::uint32_t> number(bounded.size()), number_of_old(old_count, none);
-    face_first_.clear();
-    bounded_.clear();
-    pinch_free_.clear();
-    for (std::uint32_t h = 0; h < halves; ++h) {
-      const std::uint32_t f = starts[h];
-      if (f == none) continue;
-      number[f] = static_cast<std::uint32_t>(face_first_.size());
-      if (f < kept) number_of_old[old_id[f]] = number[f];
-      face_first_.push_back(h);
-      bounded_.push_back(bounded[f]);
-      pinch_free_.push_back(pinch_free[f]);
-    }
-    for (std::uint32_t h = 0; h < halves; ++h) {
-      if (face[h] == none) continue;
-      face[h] = face[h] >= old_count ? number[face[h] - old_count + kept] : number_of_old[face[h]];
-    }
-    face_ = std::move(face);
+    for (std::uint32_t h = 0; h < face_.size(); ++h)
+      face_[h] = alive_[h / 2] ? number[face_[h]] : none;
+    face_first_ = std::move(first);
+    bounded_ = std::move(bounded);
+    pinch_free_ = std::move(pinch_free);
+    face_box_ = std::move(box);
+    face_alive_.assign(face_first_.size(), 1);
   }
 
   /// The half-edge after h along its face (the face on h's left).
@@ -418,17 +476,24 @@ class Subdivision {
     const std::uint32_t v = dest(h);
     // The half-edge before h's twin around v, cyclically: a select, not a division.
     const std::uint32_t at = pos_[h ^ 1];
-    return out_[(at == 0 ? out_begin_[v + 1] : out_begin_[v] + at) - 1];
+    return out_[out_begin_[v] + (at == 0 ? out_count_[v] : at) - 1];
   }
 
+  /// An edge with the same face on both sides; only faces walked in the last trace can have
+  /// one, as every face that lost an edge was walked again.
   bool remove_bridges() {
     bool any = false;
-    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      if (alive_[e] && face_[2 * std::size_t{e}] == face_[2 * std::size_t{e} + 1]) {
-        alive_[e] = 0;
-        ++repairs_.bridge;
-        any = true;
-      }
+    for (const std::uint32_t f : fresh_faces_) {
+      const std::uint32_t h0 = face_first_[f];
+      std::uint32_t h = h0;
+      do {
+        if (alive_[h / 2] && face_[h] == face_[h ^ 1]) {
+          kill(h / 2);
+          ++repairs_.bridge;
+          any = true;
+        }
+        h = next(h);
+      } while (h != h0);
     }
     return any;
   }
@@ -439,20 +504,23 @@ class Subdivision {
     return edges_[e].kind == EdgeKind::joining ? -1 : static_cast<int>(edges_[e].kind);
   }
 
-  /// Removes, in every bounded face that meets itself at a node, the weakest edge there.
+  /// Removes, in every bounded face that meets itself at a node, the weakest edge there. Each
+  /// face's choice depends on the traced faces only, so the faces' order does not matter; the
+  /// faces to check are those walked since the last call that are still traced.
   bool remove_pinches() {
-    std::vector<std::uint32_t> seen(xy_.size(), none);
     bool any = false;
-    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-      if (!bounded_[f] || pinch_free_[f]) continue;
+    seen_.resize(xy_.size(), 0);
+    for (const std::uint32_t f : unchecked_faces_) {
+      if (!face_alive_[f] || !bounded_[f] || pinch_free_[f]) continue;
+      const std::uint32_t walk = ++walks_;
       const std::uint32_t h0 = face_first_[f];
       std::uint32_t h = h0, pinch = none;
       do {
-        if (seen[origin(h)] == f) {
+        if (seen_[origin(h)] == walk) {
           pinch = origin(h);
           break;
         }
-        seen[origin(h)] = f;
+        seen_[origin(h)] = walk;
         h = next(h);
       } while (h != h0);
       if (pinch == none) {
@@ -471,11 +539,12 @@ class Subdivision {
         h = next(h);
       } while (h != h0);
       if (alive_[worst]) {
-        alive_[worst] = 0;
+        kill(worst);
         ++repairs_.pinch;
         any = true;
       }
     }
+    unchecked_faces_.clear();
     return any;
   }
 
@@ -487,6 +556,16 @@ class Subdivision {
       nodes.push_back(origin(h));
       h = next(h);
     } while (h != h0);
+  }
+  std::size_t face_size(std::uint32_t f) const {
+    std::size_t size = 0;
+    const std::uint32_t h0 = face_first_[f];
+    std::uint32_t h = h0;
+    do {
+      ++size;
+      h = next(h);
+    } while (h != h0);
+    return size;
   }
   std::vector<std::uint32_t> face_nodes(std::uint32_t f) const {
     std::vector<std::uint32_t> nodes;
@@ -517,36 +596,26 @@ class Subdivision {
       component_of_face[f] = c;
       if (!bounded_[f]) outer.push_back(f);
     }
-    // The bounded faces' rings in one flat array: ring f is ring_nodes[ring_begin[f], [f + 1]).
-    std::vector<std::uint32_t> ring_nodes, ring_begin(face_first_.size() + 1, 0);
-    std::vector<Box<2>> boxes(face_first_.size());
     BoxGrid faces(bounds_of_used_nodes(), face_first_.size());
-    const auto ring = [&](std::uint32_t f) {
-      return std::span<const std::uint32_t>(ring_nodes.data() + ring_begin[f],
-                                            ring_begin[f + 1] - ring_begin[f]);
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f)
+      if (bounded_[f]) faces.insert(f, face_box_[f]);
+    // Rings are walked only for the faces whose box holds an island.
+    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> rings;
+    const auto ring = [&](std::uint32_t f) -> std::span<const std::uint32_t> {
+      const auto [at, fresh] = rings.try_emplace(f);
+      if (fresh) append_face_nodes(f, at->second);
+      return at->second;
     };
-    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
-      if (bounded_[f]) append_face_nodes(f, ring_nodes);
-      ring_begin[f + 1] = static_cast<std::uint32_t>(ring_nodes.size());
-      if (!bounded_[f]) continue;
-      boxes[f] = Box<2>::around(xy_, ring(f));
-      faces.insert(f, boxes[f]);
-    }
-    const EdgesByComponent edges_of(*this, components);
-    EdgeGrid grid = grid_of_nodes(edges_.size(), 0);
-    for (std::uint32_t e = 0; e < edges_.size(); ++e)
-      if (alive_[e]) grid.insert(e, xy_[edges_[e].a], xy_[edges_[e].b]);
-    std::unordered_map<std::uint32_t, PointGrid> ring_grids;  // by face, as islands need them
-    bool joined = false;
-    std::vector<std::uint32_t> stranded;  // nested components this pass could not join
+    // Each nested component with the innermost bounded face of another around it.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> nested;  // (outer face, face around)
+    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> nested_in;  // by face around
     for (const std::uint32_t o : outer) {
-      const std::vector<std::uint32_t> island = face_nodes(o);
-      const Vec<2>& q = xy_[island[0]];
+      const Vec<2>& q = xy_[origin(face_first_[o])];
       std::uint32_t around = none;
       double around_area = HUGE_VAL;
       for (const std::uint32_t f : faces.near(q)) {
         if (component_of_face[f] == component_of_face[o]) continue;
-        if (!within_box(q, boxes[f].lo, boxes[f].hi) || !inside(ring(f), q)) continue;
+        if (!within_box(q, face_box_[f].lo, face_box_[f].hi) || !inside(ring(f), q)) continue;
         const double a = ring_area(xy_, ring(f));
         if (a < around_area) {
           around_area = a;
@@ -554,12 +623,44 @@ class Subdivision {
         }
       }
       if (around == none) continue;
-      const PointGrid& near = ring_grids.try_emplace(around, xy_, ring(around)).first->second;
-      if (join && bridge_twice(island, near, grid)) {
-        joined = true;
-      } else {
-        stranded.push_back(component_of_face[o]);
+      nested.emplace_back(o, around);
+      nested_in[around].push_back(o);
+    }
+    const EdgesByComponent edges_of(*this, components);
+    // A bridge inside face f can only conflict with an edge of f's ring or of a component
+    // nested in f (reaching any other edge crosses one of those first): one grid per face.
+    std::unordered_map<std::uint32_t, EdgeGrid> grids;
+    const auto grid_in = [&](std::uint32_t f) -> EdgeGrid& {
+      const auto found = grids.find(f);
+      if (found != grids.end()) return found->second;
+      std::vector<std::uint32_t> cycles{f};
+      cycles.insert(cycles.end(), nested_in[f].begin(), nested_in[f].end());
+      std::size_t count = 0;
+      for (const std::uint32_t c : cycles) count += face_size(c);
+      EdgeGrid& grid = grids.try_emplace(f, face_box_[f], 0.0, count).first->second;
+      for (const std::uint32_t c : cycles) {
+        const std::uint32_t h0 = face_first_[c];
+        std::uint32_t h = h0;
+        do {
+          grid.insert(h / 2, xy_[origin(h)], xy_[dest(h)]);
+          h = next(h);
+        } while (h != h0);
       }
+      return grid;
+    };
+    std::unordered_map<std::uint32_t, PointGrid> ring_grids;  // by face, as islands need them
+    bool joined = false;
+    std::vector<std::uint32_t> stranded;  // nested components this pass could not join
+    for (const auto& [o, around] : nested) {
+      if (join) {
+        const std::vector<std::uint32_t> island = face_nodes(o);
+        const PointGrid& near = ring_grids.try_emplace(around, xy_, ring(around)).first->second;
+        if (bridge_twice(island, near, grid_in(around))) {
+          joined = true;
+          continue;
+        }
+      }
+      stranded.push_back(component_of_face[o]);
     }
     // A component walled in by others may reach one joined in this pass once the faces are
     // traced again; it is removed only when a pass joins nothing.
@@ -567,7 +668,7 @@ class Subdivision {
     for (const std::uint32_t c : stranded) {
       for (const std::uint32_t e : edges_of.of(c)) {
         if (!alive_[e]) continue;
-        alive_[e] = 0;
+        kill(e);
         ++repairs_.island;
       }
     }
@@ -673,13 +774,29 @@ class Subdivision {
   std::vector<int> level_;
   std::vector<MeshEdge> edges_;
   std::vector<char> alive_;
-  std::vector<char> used_;            ///< nodes with an edge after merging
-  std::vector<char> representative_;  ///< nodes not merged into another
-  std::vector<std::uint32_t> out_begin_, out_, pos_, face_, face_first_;
-  std::size_t ordered_halves_ = 0;  ///< half-edges below this number are in out_'s order
-  std::vector<char> bounded_;
-  std::vector<char> pinch_free_;    ///< faces walked by remove_pinches without finding a pinch
-  std::vector<char> traced_alive_;  ///< alive_ when the faces were last traced
+  std::vector<char> used_;                                ///< nodes with an edge after merging
+  std::vector<char> representative_;                      ///< nodes not merged into another
+  std::vector<std::uint32_t> degree_;                     ///< live edges per node
+  std::vector<std::uint32_t> incident_begin_, incident_;  ///< edges per node at the last rebuild
+  std::vector<std::uint32_t> ends_;                       ///< nodes whose degree fell to one
+  std::size_t built_edges_ = SIZE_MAX;                    ///< edges_.size() at the last rebuild
+  /// Node v's live half-edges in angular order: out_[out_begin_[v], + out_count_[v]); pos_ is
+  /// each half-edge's place there.
+  std::vector<std::uint32_t> out_begin_, out_count_, out_, pos_;
+  std::size_t ordered_halves_ = 0;     ///< half-edges below this number are in out_'s order
+  std::vector<std::uint32_t> killed_;  ///< edges killed since the last apply_kills
+  std::vector<std::uint32_t> seeds_;   ///< half-edges on faces changed since the last trace
+  bool traced_ = false;                ///< whether face_ holds the faces of the last rebuild
+  std::vector<std::uint32_t> face_;    ///< per half-edge, its face
+  /// Per face: its lowest half-edge, whether it is still traced, bounded, and walked by
+  /// remove_pinches without finding a pinch.
+  std::vector<std::uint32_t> face_first_;
+  std::vector<char> face_alive_, bounded_, pinch_free_;
+  std::vector<Box<2>> face_box_;                ///< per face, the box of its nodes
+  std::vector<std::uint32_t> fresh_faces_;      ///< the faces the last trace walked
+  std::vector<std::uint32_t> unchecked_faces_;  ///< faces walked since the last remove_pinches
+  std::vector<std::uint32_t> seen_;             ///< per node, the last pinch walk that met it
+  std::uint32_t walks_ = 0;
   Repairs repairs_;
 };
 
