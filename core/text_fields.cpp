@@ -90,6 +90,14 @@ RealText::RealText(double v, int digits) {
   size_ = static_cast<std::size_t>(end - chars_.data());
 }
 
+FixedText::FixedText(double v, int decimals) {
+  assert(decimals >= 0 && decimals <= max_decimals);
+  const auto [end, error] = std::to_chars(chars_.data(), chars_.data() + chars_.size(), v,
+                                          std::chars_format::fixed, decimals);
+  assert(error == std::errc());
+  size_ = static_cast<std::size_t>(end - chars_.data());
+}
+
 std::string format_real(double v, int digits) {
   return std::string(real_text(v, digits).view());
 }

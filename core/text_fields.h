@@ -53,6 +53,23 @@ inline RealText real_text(double v, int digits = 17) {
   return {v, digits};
 }
 
+/// A real as printf's %.*f writes it, `decimals` after the point: the coordinates of pictures.
+class FixedText {
+ public:
+  static constexpr int max_decimals = 6;
+  /// @pre 0 <= decimals <= max_decimals
+  FixedText(double v, int decimals);
+  std::string_view view() const { return {chars_.data(), size_}; }
+
+ private:
+  std::array<char, 320> chars_;  ///< room for the largest double's 309 digits and the decimals
+  std::size_t size_;
+};
+
+inline FixedText fixed_text(double v, int decimals) {
+  return {v, decimals};
+}
+
 /// Formats a real with `digits` significant digits (17, the default, reads back exactly).
 std::string format_real(double v, int digits = 17);
 

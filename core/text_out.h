@@ -30,6 +30,7 @@ class TextOut {
     return spill();
   }
   TextOut& operator<<(const RealText& r) { return *this << r.view(); }
+  TextOut& operator<<(const FixedText& r) { return *this << r.view(); }
   /// Integers in decimal, as a stream writes them (never as characters).
   template <std::integral T>
   requires(!std::same_as<T, char> && !std::same_as<T, bool>) TextOut& operator<<(T v) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "dim2/svg_canvas.h"
 
@@ -31,37 +30,34 @@ void write_mesh_svg(const Field<2>& field, const PolygonMesh& mesh,
                     const std::optional<Box<2>>& window, std::ostream& out) {
   const Box<2> view = window ? *window : field.tree().root_box();
   const SvgCanvas canvas(view);
-  const auto sx = [&](double x) { return canvas.x(x); };
-  const auto sy = [&](double y) { return canvas.y(y); };
-  char buf[256];
-  canvas.begin(out);
-  canvas.leaves(field.tree(), out);
+  const auto sx = [&](double x) { return fixed_text(canvas.x(x), 3); };
+  const auto sy = [&](double y) { return fixed_text(canvas.y(y), 3); };
+  TextOut text(out);
+  canvas.begin(text);
+  canvas.leaves(field.tree(), text);
   for (const EdgeKind kind : {EdgeKind::correspondence, EdgeKind::joining, EdgeKind::merged,
                               EdgeKind::contour, EdgeKind::surface}) {
     const double stroke = kind == EdgeKind::surface ? 1.6 : 0.9;
-    std::snprintf(buf, sizeof buf, "<g stroke=\"%s\" stroke-width=\"%.1f\">\n", colour(kind),
-                  stroke);
-    out << buf;
+    text << "<g stroke=\"" << colour(kind) << "\" stroke-width=\"" << fixed_text(stroke, 1)
+         << "\">\n";
     for (const MeshEdge& e : mesh.edges) {
       if (e.kind != kind) continue;
       const Vec<2>& a = mesh.nodes[e.a];
       const Vec<2>& b = mesh.nodes[e.b];
       if (!canvas.shows(a, b)) continue;
-      std::snprintf(buf, sizeof buf, "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\"/>\n",
-                    sx(a.x()), sy(a.y()), sx(b.x()), sy(b.y()));
-      out << buf;
+      text << "<line x1=\"" << sx(a.x()) << "\" y1=\"" << sy(a.y()) << "\" x2=\"" << sx(b.x())
+           << "\" y2=\"" << sy(b.y()) << "\"/>\n";
     }
-    out << "</g>\n";
+    text << "</g>\n";
   }
-  out << "<g fill=\"#000000\">\n";
+  text << "<g fill=\"#000000\">\n";
   const double r = 1.2;
   for (const Vec<2>& p : field.points().coords()) {
     if (!canvas.shows(p, p)) continue;
-    std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.1f\"/>\n", sx(p.x()),
-                  sy(p.y()), r);
-    out << buf;
+    text << "<circle cx=\"" << sx(p.x()) << "\" cy=\"" << sy(p.y()) << "\" r=\"" << fixed_text(r, 1)
+         << "\"/>\n";
   }
-  out << "</g>\n</svg>\n";
+  text << "</g>\n</svg>\n";
 }
 
 }  // namespace cdf

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "core/text_out.h"
+
 namespace cdf {
 namespace {
 
@@ -34,27 +36,26 @@ void write_quadtree_svg(const Field<2>& field, std::ostream& out) {
   const auto leaves = tree.leaves();
   double far = 0;
   for (NodeId n : leaves) far = std::max(far, std::sqrt(field.dmin2(n)));
-  char buf[256];
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size << "\" height=\"" << size
-      << "\" viewBox=\"0 0 " << size << ' ' << size
-      << "\">\n<g stroke=\"#c0392b\" stroke-width=\"0.4\">\n";
+  TextOut text(out);
+  const FixedText side = fixed_text(size, 0);
+  text << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << side << "\" height=\"" << side
+       << "\" viewBox=\"0 0 " << side << ' ' << side
+       << "\">\n<g stroke=\"#c0392b\" stroke-width=\"0.4\">\n";
   for (NodeId n : leaves) {
     const Box<2> b = tree.box(n);
     const double t = far > 0 ? std::sqrt(field.dmin2(n)) / far : 0;
-    std::snprintf(buf, sizeof buf,
-                  "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\" fill=\"%s\"/>\n",
-                  sx(b.lo[0]), sy(b.hi[1]), (b.hi[0] - b.lo[0]) * scale,
-                  (b.hi[1] - b.lo[1]) * scale, ramp(std::sqrt(t)).c_str());
-    out << buf;
+    text << "<rect x=\"" << fixed_text(sx(b.lo[0]), 3) << "\" y=\"" << fixed_text(sy(b.hi[1]), 3)
+         << "\" width=\"" << fixed_text((b.hi[0] - b.lo[0]) * scale, 3) << "\" height=\""
+         << fixed_text((b.hi[1] - b.lo[1]) * scale, 3) << "\" fill=\"" << ramp(std::sqrt(t))
+         << "\"/>\n";
   }
-  out << "</g>\n<g fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"0.6\">\n";
+  text << "</g>\n<g fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"0.6\">\n";
   const double r = std::clamp(400.0 / std::sqrt(double(field.points().size()) + 1), 1.0, 4.0);
   for (const Vec<2>& p : field.points().coords()) {
-    std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.2f\"/>\n", sx(p[0]),
-                  sy(p[1]), r);
-    out << buf;
+    text << "<circle cx=\"" << fixed_text(sx(p[0]), 3) << "\" cy=\"" << fixed_text(sy(p[1]), 3)
+         << "\" r=\"" << fixed_text(r, 2) << "\"/>\n";
   }
-  out << "</g>\n</svg>\n";
+  text << "</g>\n</svg>\n";
 }
 
 }  // namespace cdf

@@ -4,10 +4,9 @@
 #pragma once
 
 #include <algorithm>
-#include <cstdio>
-#include <ostream>
 
 #include "core/box.h"
+#include "core/text_out.h"
 #include "core/tree.h"
 
 namespace cdf {
@@ -23,14 +22,11 @@ struct SvgCanvas {
   double y(double v) const { return height - (v - view.lo.y()) * scale; }
 
   /// The opening <svg> element and the background.
-  void begin(std::ostream& out) const {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
-                  "viewBox=\"0 0 %.3f %.3f\">\n<rect width=\"100%%\" height=\"100%%\" "
-                  "fill=\"#ffffff\"/>\n",
-                  width, height, width, height);
-    out << buf;
+  void begin(TextOut& out) const {
+    out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fixed_text(width, 0)
+        << "\" height=\"" << fixed_text(height, 0) << "\" viewBox=\"0 0 " << fixed_text(width, 3)
+        << ' ' << fixed_text(height, 3)
+        << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   }
 
   /// Whether the box spanned by a and b meets the view: what lies outside is not written.
@@ -40,16 +36,14 @@ struct SvgCanvas {
   }
 
   /// The tree's leaves in view as red outlines (the thesis's quadtree colour).
-  void leaves(const Tree<2>& tree, std::ostream& out) const {
-    char buf[256];
+  void leaves(const Tree<2>& tree, TextOut& out) const {
     out << "<g fill=\"none\" stroke=\"#e74c3c\" stroke-width=\"0.3\">\n";
     for (const NodeId n : tree.leaves()) {
       const Box<2> b = tree.box(n);
       if (!shows(b.lo, b.hi)) continue;
-      std::snprintf(buf, sizeof buf,
-                    "<rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" height=\"%.3f\"/>\n", x(b.lo.x()),
-                    y(b.hi.y()), (b.hi.x() - b.lo.x()) * scale, (b.hi.y() - b.lo.y()) * scale);
-      out << buf;
+      out << "<rect x=\"" << fixed_text(x(b.lo.x()), 3) << "\" y=\"" << fixed_text(y(b.hi.y()), 3)
+          << "\" width=\"" << fixed_text((b.hi.x() - b.lo.x()) * scale, 3) << "\" height=\""
+          << fixed_text((b.hi.y() - b.lo.y()) * scale, 3) << "\"/>\n";
     }
     out << "</g>\n";
   }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/text_fields.h"
+#include "core/text_out.h"
 #include "core/vtu_text.h"
 #include "dim2/svg_canvas.h"
 
@@ -20,20 +20,20 @@ void write_triangles_vtu(std::span<const Vec<2>> sites,
   end_unstructured_grid(out);
 }
 
-void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::ostream& out) {
+void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::ostream& stream) {
   const SvgCanvas canvas(view);
-  char buf[256];
+  TextOut out(stream);
   canvas.begin(out);
   if (picture.quadtree) canvas.leaves(*picture.quadtree, out);
+  const auto sx = [&](double x) { return fixed_text(canvas.x(x), 3); };
+  const auto sy = [&](double y) { return fixed_text(canvas.y(y), 3); };
   auto lines = [&](const char* colour, double stroke, auto&& pairs) {
-    std::snprintf(buf, sizeof buf, "<g stroke=\"%s\" stroke-width=\"%.1f\">\n", colour, stroke);
-    out << buf;
+    out << "<g stroke=\"" << colour << "\" stroke-width=\"" << fixed_text(stroke, 1) << "\">\n";
     for (const auto& e : pairs) {
       const Vec<2>&a = picture.sites[e[0]], &b = picture.sites[e[1]];
       if (!canvas.shows(a, b)) continue;
-      std::snprintf(buf, sizeof buf, "<line x1=\"%.3f\" y1=\"%.3f\" x2=\"%.3f\" y2=\"%.3f\"/>\n",
-                    canvas.x(a.x()), canvas.y(a.y()), canvas.x(b.x()), canvas.y(b.y()));
-      out << buf;
+      out << "<line x1=\"" << sx(a.x()) << "\" y1=\"" << sy(a.y()) << "\" x2=\"" << sx(b.x())
+          << "\" y2=\"" << sy(b.y()) << "\"/>\n";
     }
     out << "</g>\n";
   };
@@ -41,13 +41,11 @@ void write_voronoi_svg(const VoronoiPicture& picture, const Box<2>& view, std::o
   lines("#1e8c3a", 1.8, picture.boundary);
   const double r = std::clamp(300.0 / std::sqrt(double(picture.sites.size()) + 1), 0.8, 3.0);
   auto dots = [&](const char* colour, std::span<const Vec<2>> points) {
-    std::snprintf(buf, sizeof buf, "<g fill=\"%s\">\n", colour);
-    out << buf;
+    out << "<g fill=\"" << colour << "\">\n";
     for (const Vec<2>& p : points) {
       if (!canvas.shows(p, p)) continue;
-      std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.2f\"/>\n",
-                    canvas.x(p.x()), canvas.y(p.y()), r);
-      out << buf;
+      out << "<circle cx=\"" << sx(p.x()) << "\" cy=\"" << sy(p.y()) << "\" r=\""
+          << fixed_text(r, 2) << "\"/>\n";
     }
     out << "</g>\n";
   };

@@ -79,5 +79,41 @@ TEST(RealText, IsPrintfsTextAndReadsBack) {
   }
 }
 
+/// The pictures' coordinates are printf's %.*f text, character for character: values near
+/// rounding ties, tiny negatives (which print as -0), the extremes and random bit patterns.
+TEST(FixedText, IsPrintfsFixedText) {
+  const auto printf_f = [](double v, int decimals) {
+    std::vector<char> buf(400);
+    std::snprintf(buf.data(), buf.size(), "%.*f", decimals, v);
+    return std::string(buf.data());
+  };
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> picture(-100, 900);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.0005,
+                                0.0015,
+                                -0.0004,
+                                2.5,
+                                0.125,
+                                799.9995,
+                                1e-300,
+                                -1e-300,
+                                1e22,
+                                1e300,
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::lowest(),
+                                std::numeric_limits<double>::infinity()};
+  for (int k = 0; k < 20000; ++k) {
+    const double bits = std::bit_cast<double>(rng());
+    if (!std::isnan(bits)) values.push_back(bits);
+    values.push_back(picture(rng));
+    values.push_back(std::round(picture(rng) * 2000) / 2000);  // ties at three decimals
+  }
+  for (const double v : values)
+    for (int decimals = 0; decimals <= FixedText::max_decimals; ++decimals)
+      ASSERT_EQ(fixed_text(v, decimals).view(), printf_f(v, decimals)) << decimals;
+}
+
 }  // namespace
 }  // namespace cdf::test
