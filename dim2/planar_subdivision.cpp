@@ -709,14 +709,20 @@ class Subdivision {
     // pass, when the components walling it in may have joined (testing every pair of island
     // and ring made a 128 x 128 checkerboard take minutes). The nearest pairs overall are among
     // each island node's nearest ring nodes.
+    // Once that many pairs are known, a node's search stops at the farthest of them.
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
     std::vector<PointGrid::Hit> hits;
+    double within2 = HUGE_VAL;
     for (const std::uint32_t u : island) {
-      around.nearest(xy_[u], max_bridge_tries, hits, [](std::uint32_t) { return true; });
+      around.nearest(
+          xy_[u], max_bridge_tries, hits, [](std::uint32_t) { return true; }, within2);
       for (const auto& [d2, w] : hits) pairs.emplace_back(d2, u, w);
+      if (pairs.size() < max_bridge_tries) continue;
+      std::nth_element(pairs.begin(), pairs.begin() + max_bridge_tries - 1, pairs.end());
+      pairs.resize(max_bridge_tries);
+      within2 = std::get<0>(pairs.back());
     }
     std::sort(pairs.begin(), pairs.end());
-    pairs.resize(std::min(pairs.size(), max_bridge_tries));
     std::uint32_t first = none;
     for (const auto& [d2, u, w] : pairs) {
       if (first != none && (edges_[first].a == u || edges_[first].b == w)) continue;

@@ -33,10 +33,11 @@ class PointGrid {
     for (const std::uint32_t id : ids) ids_[fill[cells_.index(xy[id])]++] = id;
   }
 
-  /// The k points nearest q among those whose id `keep` accepts (all of them if fewer),
-  /// ordered by (squared distance, id).
+  /// The k points nearest q among those whose id `keep` accepts and whose squared distance is
+  /// at most `within2` (all of them if fewer), ordered by (squared distance, id).
   template <class Keep>
-  void nearest(const Vec<2>& q, std::size_t k, std::vector<Hit>& hits, Keep&& keep) const {
+  void nearest(const Vec<2>& q, std::size_t k, std::vector<Hit>& hits, Keep&& keep,
+               double within2 = HUGE_VAL) const {
     hits.clear();
     const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
     for (int r = 0;; ++r) {
@@ -44,19 +45,24 @@ class PointGrid {
       for (int y = std::max(0, cy - r); y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
         if (y == cy - r || y == cy + r) {
           for (int x = std::max(0, cx - r); x <= std::min(cells_.count(0) - 1, cx + r); ++x)
-            collect(q, cells_.index(x, y), hits, keep);
+            collect(q, cells_.index(x, y), hits, keep, within2);
         } else {
-          if (cx - r >= 0) collect(q, cells_.index(cx - r, y), hits, keep);
-          if (cx + r < cells_.count(0)) collect(q, cells_.index(cx + r, y), hits, keep);
+          if (cx - r >= 0) collect(q, cells_.index(cx - r, y), hits, keep, within2);
+          if (cx + r < cells_.count(0)) collect(q, cells_.index(cx + r, y), hits, keep, within2);
         }
       }
       const double reach = unvisited_distance(q, cx, cy, r);
+      if (reach * reach > within2) break;  // no cell left holds a point that near
       if (hits.size() >= k) {
         std::nth_element(hits.begin(), hits.begin() + long(k - 1), hits.end());
         hits.resize(k);
         if (hits.back().first < reach * reach) break;
       }
       if (reach == HUGE_VAL) break;
+    }
+    if (hits.size() > k) {
+      std::nth_element(hits.begin(), hits.begin() + long(k - 1), hits.end());
+      hits.resize(k);
     }
     std::sort(hits.begin(), hits.end());
   }
@@ -71,9 +77,12 @@ class PointGrid {
             std::max(std::sqrt(extent.prod() / double(ids.size() + 1)), extent.maxCoeff() / 1024)};
   }
   template <class Keep>
-  void collect(const Vec<2>& q, std::size_t cell, std::vector<Hit>& hits, Keep& keep) const {
-    for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i)
-      if (keep(ids_[i])) hits.emplace_back(dist2<2>(q, xy_[ids_[i]]), ids_[i]);
+  void collect(const Vec<2>& q, std::size_t cell, std::vector<Hit>& hits, Keep& keep,
+               double within2) const {
+    for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) {
+      const double d2 = dist2<2>(q, xy_[ids_[i]]);
+      if (d2 <= within2 && keep(ids_[i])) hits.emplace_back(d2, ids_[i]);
+    }
   }
   /// A lower bound of q's distance to every cell outside the (2r + 1)^2 block about (cx, cy),
   /// less a margin for the rounding of GridCells::of; HUGE_VAL once the block covers the grid.
