@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace cdf {
@@ -11,10 +12,12 @@ namespace {
 /// The k nearest by brute force, ordered as PointGrid orders them.
 std::vector<PointGrid::Hit> brute_nearest(const std::vector<Vec<2>>& xy,
                                           const std::vector<std::uint32_t>& ids, const Vec<2>& q,
-                                          std::size_t k, std::uint32_t skip_below) {
+                                          std::size_t k, std::uint32_t skip_below,
+                                          double within2 = HUGE_VAL) {
   std::vector<PointGrid::Hit> all;
   for (const std::uint32_t id : ids)
-    if (id >= skip_below) all.emplace_back(dist2<2>(q, xy[id]), id);
+    if (id >= skip_below && dist2<2>(q, xy[id]) <= within2)
+      all.emplace_back(dist2<2>(q, xy[id]), id);
   std::sort(all.begin(), all.end());
   all.resize(std::min(all.size(), k));
   return all;
@@ -41,6 +44,12 @@ TEST(PointGrid, FindsTheSameNearestPointsAsBruteForce) {
         const std::uint32_t skip_below = t % 3 == 0 ? 100 : 0;
         grid.nearest(q, k, hits, [&](std::uint32_t id) { return id >= skip_below; });
         ASSERT_EQ(hits, brute_nearest(xy, ids, q, k, skip_below)) << "query " << t << " k " << k;
+        // Bounded by a point's own distance (inclusive: that point and its ties are found).
+        const double within2 = dist2<2>(q, xy[ids[std::size_t(t) % ids.size()]]);
+        grid.nearest(
+            q, k, hits, [&](std::uint32_t id) { return id >= skip_below; }, within2);
+        ASSERT_EQ(hits, brute_nearest(xy, ids, q, k, skip_below, within2))
+            << "query " << t << " k " << k << " within " << within2;
       }
     }
   }
