@@ -4,6 +4,7 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <span>
 #include <tuple>
@@ -211,7 +212,8 @@ class Subdivision {
     // The segments in priority order and the cells each passes through. Every cell gets a slot
     // for each segment through it, and only kept ones fill them, in priority order: an edge is
     // checked against the kept edges before it, read from contiguous slots.
-    std::vector<Segment> segments(order.size());
+    // Filled before read: default-initialised, not zeroed (megabytes for large meshes).
+    const auto segments = std::make_unique_for_overwrite<Segment[]>(order.size());
     std::vector<std::uint32_t> cell_begin(order.size() + 1, 0), cells;
     std::vector<std::uint32_t> slot_begin(grid.cell_count() + 1, 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
@@ -225,7 +227,7 @@ class Subdivision {
     }
     std::partial_sum(slot_begin.begin(), slot_begin.end(), slot_begin.begin());
     std::vector<std::uint32_t> slot_end(slot_begin.begin(), slot_begin.end() - 1);
-    std::vector<Segment> slots(cells.size());
+    const auto slots = std::make_unique_for_overwrite<Segment[]>(cells.size());
     alive_.assign(edges_.size(), 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
       const Segment& s = segments[rank];
