@@ -1,16 +1,17 @@
 #include "core/leaf_sampler.h"
 
+#include <algorithm>
 #include <cassert>
 #include <limits>
+#include <type_traits>
 
 namespace cdf {
 namespace {
 
 /// Calls visit(k, sum) for every point k of an n^D grid, axis 0 fastest, where sum adds
 /// axis[i][digit i of k] over the axes in axis order; N, when not 0, is n known statically.
-template <int D, int N = 0, class Visit>
-void for_each_grid_sum(const std::array<std::vector<double>, D>& axis, int dynamic_n,
-                       Visit&& visit) {
+template <int D, int N = 0, class Axes, class Visit>
+void for_each_grid_sum(const Axes& axis, int dynamic_n, Visit&& visit) {
   const int n = N > 0 ? N : dynamic_n;
   std::array<int, D> at{};
   std::array<double, D> held{};  // axis[i][at[i]] for the outer axes, fixed along axis 0
@@ -33,6 +34,25 @@ void for_each_grid_sum(const std::array<std::vector<double>, D>& axis, int dynam
   }
 }
 
+/// grid[k] = min(grid[k], sum) for every point k of an M^D grid, as for_each_grid_sum visits
+/// them, a row along axis 0 at a time: fixed-size array operations the compiler vectorises.
+template <int D, int M>
+void min_into_grid(const std::array<std::array<double, M>, D>& axis, double* grid) {
+  using Row = Eigen::Array<double, M, 1>;
+  const Eigen::Map<const Row> first(axis[0].data());
+  for (int j1 = 0; j1 < M; ++j1) {
+    if constexpr (D == 2) {
+      Eigen::Map<Row> row(grid + j1 * M);
+      row = row.min(first + axis[1][j1]);
+    } else {
+      for (int j2 = 0; j2 < M; ++j2) {
+        Eigen::Map<Row> row(grid + (j1 + j2 * M) * M);
+        row = row.min(first + axis[1][j1] + axis[2][j2]);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -49,13 +69,22 @@ LeafSampler<D>::LeafSampler(const Field<D>& field, int parts) : field_(field), p
   corner_object_.resize(corners);
   corner_found_.resize(corners);
   sub_min2_.resize(subs);
+  sub_max2_.resize(subs);
   // Digits of a flat index in base `per_axis`, axis 0 least significant.
   const auto digits = [](int flat, int per_axis) {
     std::array<int, D> at;
     for (int i = 0; i < D; ++i, flat /= per_axis) at[i] = flat % per_axis;
     return at;
   };
-  for (int s = 0; s < subs; ++s) sub_at_.push_back(digits(s, parts));
+  for (int s = 0; s < subs; ++s) {
+    sub_at_.push_back(digits(s, parts));
+    sub_corner_.push_back(corner(sub_at_.back()));
+  }
+  for (int k = 0; k < Dim<D>::children; ++k) {
+    std::array<int, D> c;
+    for (int i = 0; i < D; ++i) c[i] = (k >> i) & 1;
+    corner_offset_[k] = corner(c);
+  }
 }
 
 template <int D>
@@ -100,12 +129,42 @@ void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
   const PointSet<D>& points = field_.points();
   double* corner2 = corner2_.data();
   double* sub_min2 = sub_min2_.data();
+  // With N known, one candidate's axis terms are local arrays the compiler keeps at hand.
+  using CornerAxes = std::conditional_t<(N > 0), std::array<std::array<double, N + 1>, D>,
+                                        std::array<std::vector<double>, D>>;
+  using SubAxes = std::conditional_t<(N > 0), std::array<std::array<double, std::max(N, 1)>, D>,
+                                     std::array<std::vector<double>, D>>;
+  CornerAxes local_corner_axis;
+  SubAxes local_sub_axis;
+  CornerAxes& corner_axis = [&]() -> CornerAxes& {
+    if constexpr (N > 0)
+      return local_corner_axis;
+    else
+      return corner_axis_;
+  }();
+  SubAxes& sub_axis = [&]() -> SubAxes& {
+    if constexpr (N > 0)
+      return local_sub_axis;
+    else
+      return sub_axis_;
+  }();
   for (const PointId p : candidates) {
-    axis_terms<N>(points[p]);
-    for_each_grid_sum<D, corners_per_axis>(
-        corner_axis_, parts_ + 1, [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
-    for_each_grid_sum<D, N>(sub_axis_, parts_,
-                            [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
+    axis_terms<N>(points[p], corner_axis, sub_axis);
+    if constexpr (N > 0) {
+      min_into_grid<D, N + 1>(corner_axis, corner2);
+      min_into_grid<D, N>(sub_axis, sub_min2);
+    } else {
+      for_each_grid_sum<D>(corner_axis, parts_ + 1,
+                           [&](int k, double d2) { corner2[k] = std::min(corner2[k], d2); });
+      for_each_grid_sum<D>(sub_axis, parts_,
+                           [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
+    }
+  }
+  // Each sub-box's largest corner value, once: every level tested against it reads it.
+  for (std::size_t s = 0; s < sub_max2_.size(); ++s) {
+    double m = 0;
+    for (const int offset : corner_offset_) m = std::max(m, corner2[sub_corner_[s] + offset]);
+    sub_max2_[s] = m;
   }
   // A corner's object is that of the first candidate at its minimum, as a running minimum
   // would keep it; found in a second pass, and only where the candidates' objects differ.
@@ -116,9 +175,9 @@ void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
     return;
   std::fill(corner_found_.begin(), corner_found_.end(), 0);
   for (const PointId p : candidates) {
-    axis_terms<N>(points[p]);
+    axis_terms<N>(points[p], corner_axis, sub_axis);
     const std::uint32_t object = points.object(p);
-    for_each_grid_sum<D, corners_per_axis>(corner_axis_, parts_ + 1, [&](int k, double d2) {
+    for_each_grid_sum<D, corners_per_axis>(corner_axis, parts_ + 1, [&](int k, double d2) {
       if (corner_found_[k] || d2 != corner2[k]) return;
       corner_found_[k] = 1;
       corner_object_[k] = object;
@@ -127,30 +186,18 @@ void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
 }
 
 template <int D>
-template <int N>
-void LeafSampler<D>::axis_terms(const Vec<D>& x) {
+template <int N, class CornerAxes, class SubAxes>
+void LeafSampler<D>::axis_terms(const Vec<D>& x, CornerAxes& corner_axis, SubAxes& sub_axis) const {
   const int parts = N > 0 ? N : parts_;
   // The squared distances are sums over axes, so each axis is computed once per edge.
   for (int i = 0; i < D; ++i) {
+    const double* e = edges_[i].data();
     for (int t = 0; t <= parts; ++t) {
-      const double d = edges_[i][t] - x[i];
-      corner_axis_[i][t] = d * d;
+      const double d = e[t] - x[i];
+      corner_axis[i][t] = d * d;
     }
-    for (int t = 0; t < parts; ++t)
-      sub_axis_[i][t] = axis_min_dist2(x[i], edges_[i][t], edges_[i][t + 1]);
+    for (int t = 0; t < parts; ++t) sub_axis[i][t] = axis_min_dist2(x[i], e[t], e[t + 1]);
   }
-}
-
-template <int D>
-double LeafSampler<D>::sub_corner_max2(int s) const {
-  const std::array<int, D> at = sub_index(s);
-  double m = 0;
-  for (int k = 0; k < Dim<D>::children; ++k) {
-    std::array<int, D> c = at;
-    for (int i = 0; i < D; ++i) c[i] += (k >> i) & 1;
-    m = std::max(m, corner2_[corner(c)]);
-  }
-  return m;
 }
 
 template <int D>

@@ -30,7 +30,7 @@ class LeafSampler {
   const std::array<int, D>& sub_index(int s) const { return sub_at_[s]; }
   double sub_min2(int s) const { return sub_min2_[s]; }
   /// The largest corner value of sub-box s: attained, so a lower bound of its true maximum.
-  double sub_corner_max2(int s) const;
+  double sub_corner_max2(int s) const { return sub_max2_[s]; }
   bool crosses(int s, double d2) const { return sub_min2(s) <= d2 && d2 <= sub_corner_max2(s); }
   Vec<D> sub_midpoint(int s) const;
   /// Whether the corners of sub-box s have nearest points of different objects.
@@ -42,20 +42,22 @@ class LeafSampler {
   template <int N>
   void evaluate(std::span<const PointId> candidates);
   /// One candidate's squared distances to the sub-box edges along each axis and to the sub-box
-  /// ranges, into corner_axis_ and sub_axis_, for N parts per axis (0: parts_).
-  template <int N>
-  void axis_terms(const Vec<D>& x);
+  /// ranges, for N parts per axis (0: parts_).
+  template <int N, class CornerAxes, class SubAxes>
+  void axis_terms(const Vec<D>& x, CornerAxes& corner_axis, SubAxes& sub_axis) const;
 
   const Field<D>& field_;
   int parts_;
-  std::array<std::vector<double>, D> edges_;        ///< sub-box edges along each axis, parts + 1
-  std::array<std::vector<double>, D> corner_axis_;  ///< one candidate's squared axis distances
-  std::array<std::vector<double>, D> sub_axis_;
+  std::array<std::vector<double>, D> edges_;  ///< sub-box edges along each axis, parts + 1
+  /// One candidate's squared axis distances, for a number of parts not known statically.
+  std::array<std::vector<double>, D> corner_axis_, sub_axis_;
   std::vector<double> corner2_;               ///< field at the (parts + 1)^D corners
   std::vector<std::uint32_t> corner_object_;  ///< object of a nearest point at each corner
   std::vector<char> corner_found_;            ///< corners whose object is known, while sampling
-  std::vector<double> sub_min2_;
-  std::vector<std::array<int, D>> sub_at_;  ///< position of every sub-box along each axis
+  std::vector<double> sub_min2_, sub_max2_;   ///< per sub-box: exact minimum, largest corner
+  std::vector<std::array<int, D>> sub_at_;    ///< position of every sub-box along each axis
+  std::vector<int> sub_corner_;               ///< every sub-box's lowest corner
+  std::array<int, Dim<D>::children> corner_offset_;  ///< a sub-box's corners from its lowest
 };
 
 extern template class LeafSampler<2>;
