@@ -42,11 +42,11 @@ void min_into_grid(const std::array<std::array<double, M>, D>& axis, double* gri
   const Eigen::Map<const Row> first(axis[0].data());
   for (int j1 = 0; j1 < M; ++j1) {
     if constexpr (D == 2) {
-      Eigen::Map<Row> row(grid + j1 * M);
+      Eigen::Map<Row> row(grid + std::ptrdiff_t{j1} * M);
       row = row.min(first + axis[1][j1]);
     } else {
       for (int j2 = 0; j2 < M; ++j2) {
-        Eigen::Map<Row> row(grid + (j1 + j2 * M) * M);
+        Eigen::Map<Row> row(grid + std::ptrdiff_t{j1 + j2 * M} * M);
         row = row.min(first + axis[1][j1] + axis[2][j2]);
       }
     }
