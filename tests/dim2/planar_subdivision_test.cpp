@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
+#include <string>
 
 #include "tests/dim2/mesh_oracle.h"
 
@@ -104,6 +106,65 @@ TEST(PlanarSubdivision, SquaresWalledInByOthersAreJoinedInLaterPasses) {
   EXPECT_EQ(m.repairs.hole, 2u * rows * rows);
   EXPECT_EQ(m.nodes.size(), nodes.size());
   test::expect_valid_subdivision(m);
+}
+
+/// Random graphs tangled every way at once: edges to near and far nodes on a lattice (collinear
+/// overlaps, ends on other edges) or off it, so that crossings, hanging chains, bridges, pinches
+/// and nested components follow one another over many passes, each pass re-walking only the
+/// faces the last one changed (with assertions on, every live half-edge is checked to lie on
+/// a traced face after each pass).
+TEST(PlanarSubdivision, RandomTangledGraphsBecomeValidSubdivisions) {
+  Repairs seen;
+  for (std::uint32_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> lattice(0, 14);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    const bool on_lattice = seed % 2 == 1;
+    std::vector<Vec<2>> nodes;
+    for (int i = 0; i < 160; ++i) {
+      Vec<2> x(lattice(rng), lattice(rng));
+      if (!on_lattice) x += Vec<2>(jitter(rng), jitter(rng));
+      nodes.push_back(x);
+    }
+    std::vector<MeshEdge> edges;
+    std::uniform_int_distribution<std::uint32_t> any(0, nodes.size() - 1);
+    const EdgeKind kinds[] = {EdgeKind::surface, contour, EdgeKind::merged, corr};
+    for (std::uint32_t a = 0; a < nodes.size(); ++a) {
+      // Two edges to the nearest of a few random nodes, now and then one to any node.
+      for (int k = 0; k < 2; ++k) {
+        std::uint32_t b = any(rng);
+        for (int t = 0; t < 6; ++t) {
+          const std::uint32_t c = any(rng);
+          if (c != a && dist2<2>(nodes[a], nodes[c]) < dist2<2>(nodes[a], nodes[b])) b = c;
+        }
+        if (b != a) edges.push_back({a, b, kinds[rng() % 4]});
+      }
+      if (rng() % 8 == 0) edges.push_back({a, any(rng), corr});
+    }
+    // Small triangles on their own, most of them inside some face: components to join.
+    std::uniform_real_distribution<double> place(1, 13);
+    for (int t = 0; t < 6; ++t) {
+      const Vec<2> c(place(rng), place(rng));
+      const auto n = static_cast<std::uint32_t>(nodes.size());
+      nodes.insert(nodes.end(), {c, c + Vec<2>(0.2, 0.05), c + Vec<2>(0.1, 0.2)});
+      for (std::uint32_t k = 0; k < 3; ++k) edges.push_back({n + k, n + (k + 1) % 3, contour});
+    }
+    std::erase_if(edges, [](const MeshEdge& e) { return e.a == e.b; });
+    const auto m = planar_subdivision(graph_of(nodes, edges));
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    test::expect_valid_subdivision(m);
+    seen.crossing += m.repairs.crossing;
+    seen.hanging += m.repairs.hanging;
+    seen.bridge += m.repairs.bridge;
+    seen.pinch += m.repairs.pinch;
+    seen.hole += m.repairs.hole;
+  }
+  // Every kind of repair the loop makes was needed somewhere.
+  EXPECT_GT(seen.crossing, 0u);
+  EXPECT_GT(seen.hanging, 0u);
+  EXPECT_GT(seen.bridge, 0u);
+  EXPECT_GT(seen.pinch, 0u);
+  EXPECT_GT(seen.hole, 0u);
 }
 
 TEST(PlanarSubdivision, TwoSquaresMeetingAtACornerAreTwoPolygons) {
