@@ -481,21 +481,28 @@ class Subdivision {
     return out_[out_begin_[v] + (at == 0 ? out_count_[v] : at) - 1];
   }
 
+  /// Calls fn(h) for every half-edge of face f, in order from its lowest.
+  template <class Fn>
+  void for_each_half_edge(std::uint32_t f, Fn&& fn) const {
+    const std::uint32_t h0 = face_first_[f];
+    std::uint32_t h = h0;
+    do {
+      fn(h);
+      h = next(h);
+    } while (h != h0);
+  }
+
   /// An edge with the same face on both sides; only faces walked in the last trace can have
   /// one, as every face that lost an edge was walked again.
   bool remove_bridges() {
     bool any = false;
     for (const std::uint32_t f : fresh_faces_) {
-      const std::uint32_t h0 = face_first_[f];
-      std::uint32_t h = h0;
-      do {
-        if (alive_[h / 2] && face_[h] == face_[h ^ 1]) {
-          kill(h / 2);
-          ++repairs_.bridge;
-          any = true;
-        }
-        h = next(h);
-      } while (h != h0);
+      for_each_half_edge(f, [&](std::uint32_t h) {
+        if (!alive_[h / 2] || face_[h] != face_[h ^ 1]) return;
+        kill(h / 2);
+        ++repairs_.bridge;
+        any = true;
+      });
     }
     return any;
   }
@@ -530,16 +537,13 @@ class Subdivision {
         continue;
       }
       std::uint32_t worst = none;
-      h = h0;
-      do {
-        if (origin(h) == pinch || dest(h) == pinch) {
-          const std::uint32_t e = h / 2;
-          if (worst == none || std::make_tuple(pinch_rank(e), length2(edges_[e])) >
-                                   std::make_tuple(pinch_rank(worst), length2(edges_[worst])))
-            worst = e;
-        }
-        h = next(h);
-      } while (h != h0);
+      for_each_half_edge(f, [&](std::uint32_t g) {
+        if (origin(g) != pinch && dest(g) != pinch) return;
+        const std::uint32_t e = g / 2;
+        if (worst == none || std::make_tuple(pinch_rank(e), length2(edges_[e])) >
+                                 std::make_tuple(pinch_rank(worst), length2(edges_[worst])))
+          worst = e;
+      });
       if (alive_[worst]) {
         kill(worst);
         ++repairs_.pinch;
@@ -552,21 +556,11 @@ class Subdivision {
 
   /// Appends face f's nodes, in order, to `nodes`.
   void append_face_nodes(std::uint32_t f, std::vector<std::uint32_t>& nodes) const {
-    const std::uint32_t h0 = face_first_[f];
-    std::uint32_t h = h0;
-    do {
-      nodes.push_back(origin(h));
-      h = next(h);
-    } while (h != h0);
+    for_each_half_edge(f, [&](std::uint32_t h) { nodes.push_back(origin(h)); });
   }
   std::size_t face_size(std::uint32_t f) const {
     std::size_t size = 0;
-    const std::uint32_t h0 = face_first_[f];
-    std::uint32_t h = h0;
-    do {
-      ++size;
-      h = next(h);
-    } while (h != h0);
+    for_each_half_edge(f, [&](std::uint32_t) { ++size; });
     return size;
   }
   std::vector<std::uint32_t> face_nodes(std::uint32_t f) const {
@@ -640,14 +634,9 @@ class Subdivision {
       std::size_t count = 0;
       for (const std::uint32_t c : cycles) count += face_size(c);
       EdgeGrid& grid = grids.try_emplace(f, face_box_[f], 0.0, count).first->second;
-      for (const std::uint32_t c : cycles) {
-        const std::uint32_t h0 = face_first_[c];
-        std::uint32_t h = h0;
-        do {
-          grid.insert(h / 2, xy_[origin(h)], xy_[dest(h)]);
-          h = next(h);
-        } while (h != h0);
-      }
+      for (const std::uint32_t c : cycles)
+        for_each_half_edge(
+            c, [&](std::uint32_t h) { grid.insert(h / 2, xy_[origin(h)], xy_[dest(h)]); });
       return grid;
     };
     std::unordered_map<std::uint32_t, PointGrid> ring_grids;  // by face, as islands need them
