@@ -3,8 +3,8 @@
 /// contour and the leaf they come from, and edges with the rule that made them.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "core/box.h"
@@ -32,13 +32,17 @@ class MeshGraph {
     xy.push_back(x);
     level_of.push_back(level);
     leaf_of.push_back(leaf);
-    by_leaf_.emplace(key(leaf, level), n);
+    if (2 * (by_leaf_count_ + 1) > by_leaf_.size()) grow();
+    Slot& slot = by_leaf_[find(key(leaf, level))];
+    if (slot.node == none) {  // the first node of a leaf and level is the one found
+      slot = {key(leaf, level), n};
+      ++by_leaf_count_;
+    }
     return n;
   }
   /// The node of `level` in dense leaf `leaf`, or `none`.
   std::uint32_t node_at(std::uint32_t leaf, int level) const {
-    const auto it = by_leaf_.find(key(leaf, level));
-    return it == by_leaf_.end() ? none : it->second;
+    return by_leaf_.empty() ? none : by_leaf_[find(key(leaf, level))].node;
   }
   void add_edge(std::uint32_t a, std::uint32_t b, EdgeKind kind) {
     if (a != b) edges.push_back({a, b, kind});
@@ -56,7 +60,27 @@ class MeshGraph {
   static std::uint64_t key(std::uint32_t leaf, int level) {
     return (std::uint64_t{leaf} << 32) | static_cast<std::uint32_t>(level + 1);
   }
-  std::unordered_map<std::uint64_t, std::uint32_t> by_leaf_;
+  /// The slot holding `k`, or the empty one where it would go (open addressing, linear probes).
+  std::size_t find(std::uint64_t k) const {
+    const std::size_t mask = by_leaf_.size() - 1;
+    std::size_t i = (k * 0x9E3779B97F4A7C15ull) >> 32 & mask;
+    while (by_leaf_[i].node != none && by_leaf_[i].key != k) i = (i + 1) & mask;
+    return i;
+  }
+  void grow() {
+    std::vector<Slot> old(std::max<std::size_t>(64, 2 * by_leaf_.size()));
+    old.swap(by_leaf_);
+    for (const Slot& slot : old)
+      if (slot.node != none) by_leaf_[find(slot.key)] = slot;
+  }
+
+  /// A flat table from (leaf, level) to node, not a node per entry: a mesh adds one per node.
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t node = none;
+  };
+  std::vector<Slot> by_leaf_;
+  std::size_t by_leaf_count_ = 0;
 };
 
 }  // namespace cdf
