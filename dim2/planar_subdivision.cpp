@@ -374,7 +374,7 @@ class Subdivision {
   /// After the first trace only the faces that lost an edge are walked again, from the seeds
   /// detach() left: re-walking every face each pass made long chains of repairs quadratic.
   void trace_faces() {
-    fresh_faces_.clear();
+    bridges_.clear();
     if (!traced_) {
       trace_all_faces();
       traced_ = true;
@@ -392,6 +392,9 @@ class Subdivision {
     std::uint32_t h = h0;
     do {
       face_[h] = f;
+      // Its twin met earlier in this walk: the same face on both sides. Face numbers only
+      // grow between numberings, so a twin's older number is never f.
+      if (face_[h ^ 1] == f) bridges_.push_back(h / 2);
       box.lo = box.lo.cwiseMin(xy_[origin(h)]);
       box.hi = box.hi.cwiseMax(xy_[origin(h)]);
       if (h != h0 && lexicographically_less(origin(h), origin(low))) {
@@ -415,7 +418,6 @@ class Subdivision {
     Box<2> box{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};
     bounded_.push_back(walk_face(h0, f, box));
     face_box_.push_back(box);
-    fresh_faces_.push_back(f);
     unchecked_faces_.push_back(f);
   }
 
@@ -452,8 +454,13 @@ class Subdivision {
     std::vector<std::uint32_t> order;
     for (std::uint32_t f = 0; f < face_first_.size(); ++f)
       if (face_alive_[f]) order.push_back(f);
-    std::sort(order.begin(), order.end(),
-              [&](std::uint32_t f, std::uint32_t g) { return face_first_[f] < face_first_[g]; });
+    const auto by_first = [&](std::uint32_t f, std::uint32_t g) {
+      return face_first_[f] < face_first_[g];
+    };
+    // After one trace of every face and no removal they are numbered so already.
+    if (order.size() == face_first_.size() && std::is_sorted(order.begin(), order.end(), by_first))
+      return;
+    std::sort(order.begin(), order.end(), by_first);
     std::vector<std::uint32_t> number(face_first_.size(), none), first(order.size());
     std::vector<char> bounded(order.size()), pinch_free(order.size());
     std::vector<Box<2>> box(order.size());
@@ -492,19 +499,12 @@ class Subdivision {
     } while (h != h0);
   }
 
-  /// An edge with the same face on both sides; only faces walked in the last trace can have
-  /// one, as every face that lost an edge was walked again.
+  /// The edges with the same face on both sides, found by the last trace's walks: only faces
+  /// walked again can have one, as every face that lost an edge was walked again.
   bool remove_bridges() {
-    bool any = false;
-    for (const std::uint32_t f : fresh_faces_) {
-      for_each_half_edge(f, [&](std::uint32_t h) {
-        if (!alive_[h / 2] || face_[h] != face_[h ^ 1]) return;
-        kill(h / 2);
-        ++repairs_.bridge;
-        any = true;
-      });
-    }
-    return any;
+    for (const std::uint32_t e : bridges_) kill(e);
+    repairs_.bridge += bridges_.size();
+    return !bridges_.empty();
   }
 
   /// The weaker an edge, the sooner a pinch removes it; joins made for nested components go
@@ -790,7 +790,7 @@ class Subdivision {
   std::vector<std::uint32_t> face_first_;
   std::vector<char> face_alive_, bounded_, pinch_free_;
   std::vector<Box<2>> face_box_;                ///< per face, the box of its nodes
-  std::vector<std::uint32_t> fresh_faces_;      ///< the faces the last trace walked
+  std::vector<std::uint32_t> bridges_;          ///< edges the last trace walked on both sides
   std::vector<std::uint32_t> unchecked_faces_;  ///< faces walked since the last remove_pinches
   std::vector<std::uint32_t> seen_;             ///< per node, the last pinch walk that met it
   std::uint32_t walks_ = 0;
