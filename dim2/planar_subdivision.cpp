@@ -622,7 +622,6 @@ class Subdivision {
       nested.emplace_back(o, around);
       nested_in[around].push_back(o);
     }
-    const EdgesByComponent edges_of(*this, components);
     // A bridge inside face f can only conflict with an edge of f's ring or of a component
     // nested in f (reaching any other edge crosses one of those first): one grid per face.
     std::unordered_map<std::uint32_t, EdgeGrid> grids;
@@ -656,6 +655,7 @@ class Subdivision {
     // A component walled in by others may reach one joined in this pass once the faces are
     // traced again; it is removed only when a pass joins nothing.
     if (joined) return true;
+    const EdgesByComponent edges_of(*this, components);
     for (const std::uint32_t c : stranded) {
       for (const std::uint32_t e : edges_of.of(c)) {
         if (!alive_[e]) continue;
