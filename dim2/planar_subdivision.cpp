@@ -578,8 +578,8 @@ class Subdivision {
   }
 
   /// Joins every component nested in a bounded face of another by two non-crossing edges, which
-  /// split the face with a hole into two. Components none reaches are removed only when a pass
-  /// joins none (or joining has gone on for too many passes).
+  /// split the face with a hole into two. Components no two such edges reach are removed, and
+  /// only when a pass joins none (or joining has gone on for too many passes).
   bool join_islands(bool join) {
     if (std::count(bounded_.begin(), bounded_.end(), 0) < 2) return false;  // one component
     DisjointSets components(xy_.size());
@@ -639,25 +639,35 @@ class Subdivision {
       return grid;
     };
     std::unordered_map<std::uint32_t, PointGrid> ring_grids;  // by face, as islands need them
+    const auto join_on = [&](std::uint32_t o, std::uint32_t around, std::size_t tries) {
+      const PointGrid& near = ring_grids.try_emplace(around, xy_, ring(around)).first->second;
+      return bridge_twice(face_nodes(o), near, grid_in(around), tries);
+    };
     bool joined = false;
-    std::vector<std::uint32_t> stranded;  // nested components this pass could not join
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> stranded;  // not joined this pass
     for (const auto& [o, around] : nested) {
-      if (join) {
-        const std::vector<std::uint32_t> island = face_nodes(o);
-        const PointGrid& near = ring_grids.try_emplace(around, xy_, ring(around)).first->second;
-        if (bridge_twice(island, near, grid_in(around))) {
-          joined = true;
-          continue;
-        }
+      if (join && join_on(o, around, max_bridge_tries)) {
+        joined = true;
+        continue;
       }
-      stranded.push_back(component_of_face[o]);
+      stranded.emplace_back(o, around);
     }
     // A component walled in by others may reach one joined in this pass once the faces are
-    // traced again; it is removed only when a pass joins nothing.
+    // traced again. When no nearest pair joined anything, ever more pairs are tried, all of
+    // them at last, so that a component is removed only when no two bridges reach it.
+    const auto join_on_any_pair = [&](std::uint32_t o, std::uint32_t around) {
+      const std::size_t all = face_size(o) * ring(around).size();
+      for (std::size_t tries = 4 * max_bridge_tries;; tries *= 4) {
+        if (join_on(o, around, tries)) return true;
+        if (tries >= all) return false;
+      }
+    };
+    if (!joined && join)
+      for (const auto& [o, around] : stranded) joined |= join_on_any_pair(o, around);
     if (joined) return true;
     const EdgesByComponent edges_of(*this, components);
-    for (const std::uint32_t c : stranded) {
-      for (const std::uint32_t e : edges_of.of(c)) {
+    for (const auto& [o, around] : stranded) {
+      for (const std::uint32_t e : edges_of.of(component_of_face[o])) {
         if (!alive_[e]) continue;
         kill(e);
         ++repairs_.island;
@@ -693,24 +703,24 @@ class Subdivision {
   }
 
   /// Joins the island to the ring around it by the two shortest edges that cross nothing
-  /// and share no end, among the island's nearest pairs.
-  bool bridge_twice(std::span<const std::uint32_t> island, const PointGrid& around,
-                    EdgeGrid& grid) {
-    // Only the nearest pairs are tried: a component none of them joins waits for the next
-    // pass, when the components walling it in may have joined (testing every pair of island
-    // and ring made a 128 x 128 checkerboard take minutes). The nearest pairs overall are among
-    // each island node's nearest ring nodes.
+  /// and share no end, among the `tries` nearest pairs of island and ring nodes.
+  bool bridge_twice(std::span<const std::uint32_t> island, const PointGrid& around, EdgeGrid& grid,
+                    std::size_t tries) {
+    // A pass tries only the nearest pairs first: a component none of them joins may wait for
+    // the next pass, when the components walling it in may have joined (testing every pair of
+    // island and ring made a 128 x 128 checkerboard take minutes). The nearest pairs overall
+    // are among each island node's nearest ring nodes.
     // Once that many pairs are known, a node's search stops at the farthest of them.
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
     std::vector<PointGrid::Hit> hits;
     double within2 = HUGE_VAL;
     for (const std::uint32_t u : island) {
       around.nearest(
-          xy_[u], max_bridge_tries, hits, [](std::uint32_t) { return true; }, within2);
+          xy_[u], tries, hits, [](std::uint32_t) { return true; }, within2);
       for (const auto& [d2, w] : hits) pairs.emplace_back(d2, u, w);
-      if (pairs.size() < max_bridge_tries) continue;
-      std::nth_element(pairs.begin(), pairs.begin() + max_bridge_tries - 1, pairs.end());
-      pairs.resize(max_bridge_tries);
+      if (pairs.size() < tries) continue;
+      std::nth_element(pairs.begin(), pairs.begin() + tries - 1, pairs.end());
+      pairs.resize(tries);
       within2 = std::get<0>(pairs.back());
     }
     std::sort(pairs.begin(), pairs.end());

@@ -108,6 +108,26 @@ TEST(PlanarSubdivision, SquaresWalledInByOthersAreJoinedInLaterPasses) {
   test::expect_valid_subdivision(m);
 }
 
+/// A square cut by a thin slit, with a small square above the slit: the ring nodes nearest the
+/// small square line the slit's far side, hidden behind its near side, so every nearest pair is
+/// blocked. The square is still joined, by pairs farther off, not removed.
+TEST(PlanarSubdivision, AnIslandWhoseNearestRingNodesAreHiddenIsJoinedNotRemoved) {
+  constexpr int hidden = 150;  // nodes along the slit's far side, far more than one pass tries
+  std::vector<Vec<2>> nodes{{0, -10}, {20, -10}, {20, 10}, {0, 10}, {0, 0.01}, {15, 0.01}};
+  for (int i = 0; i <= hidden; ++i) nodes.emplace_back(15.0 * (hidden - i) / hidden, -0.01);
+  const auto ring = static_cast<std::uint32_t>(nodes.size());
+  std::vector<MeshEdge> edges;
+  for (std::uint32_t k = 0; k < ring; ++k) edges.push_back({k, (k + 1) % ring, contour});
+  nodes.insert(nodes.end(), {{7, 0.5}, {8, 0.5}, {8, 1.5}, {7, 1.5}});
+  for (std::uint32_t k = 0; k < 4; ++k) edges.push_back({ring + k, ring + (k + 1) % 4, contour});
+  const auto m = planar_subdivision(graph_of(nodes, edges));
+  EXPECT_EQ(m.repairs.island, 0u);
+  EXPECT_EQ(m.repairs.hole, 2u);
+  EXPECT_EQ(m.nodes.size(), nodes.size());
+  EXPECT_EQ(m.polygon_count(), 3u);
+  test::expect_valid_subdivision(m);
+}
+
 /// Random graphs tangled every way at once: edges to near and far nodes on a lattice (collinear
 /// overlaps, ends on other edges) or off it, so that crossings, hanging chains, bridges, pinches
 /// and nested components follow one another over many passes, each pass re-walking only the
