@@ -63,7 +63,7 @@ bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const Vec<2>&
 }
 
 constexpr std::uint32_t none = UINT32_MAX;
-constexpr int max_joining_passes = 16;
+constexpr int max_stalled_joining_passes = 16;
 constexpr std::size_t max_bridge_tries = 64;
 
 /// An edge with its ends' coordinates, for the conflict tests of the planar repair. Nodes at
@@ -107,10 +107,11 @@ class Subdivision {
   PolygonMesh run() {
     merge_coincident();
     drop_crossings();
-    // Every pass removes edges, except a join of nested components; after a few joining passes
-    // nested components are removed instead of joined, so the loop ends whatever the input.
-    // Only joining passes count: bridges and pinches removed first must not use them up.
-    for (int joins = 0;;) {
+    // Every pass removes edges, except a join of nested components. A joining pass that finds
+    // fewer nested components than any before has made progress (deep nestings are joined a
+    // layer or two a pass); after a few passes without, nested components are removed instead
+    // of joined, so the loop ends whatever the input, even if repairs undo joins.
+    for (int stalled = 0;;) {
       if (edges_.size() != built_edges_) {
         rebuild();
       } else {
@@ -120,8 +121,9 @@ class Subdivision {
       trace_faces();
       if (remove_bridges() || remove_pinches()) continue;
       number_faces();
-      if (!join_islands(joins < max_joining_passes)) break;
-      ++joins;
+      const std::size_t fewest = fewest_nested_;
+      if (!join_islands(stalled < max_stalled_joining_passes)) break;
+      stalled = fewest_nested_ < fewest ? 0 : stalled + 1;
     }
     return result();
   }
@@ -579,7 +581,7 @@ class Subdivision {
 
   /// Joins every component nested in a bounded face of another by two non-crossing edges, which
   /// split the face with a hole into two. Components no two such edges reach are removed, and
-  /// only when a pass joins none (or joining has gone on for too many passes).
+  /// only when a pass joins none (or joining has stalled for many passes).
   bool join_islands(bool join) {
     if (std::count(bounded_.begin(), bounded_.end(), 0) < 2) return false;  // one component
     DisjointSets components(xy_.size());
@@ -622,6 +624,7 @@ class Subdivision {
       nested.emplace_back(o, around);
       nested_in[around].push_back(o);
     }
+    fewest_nested_ = std::min(fewest_nested_, nested.size());
     // A bridge inside face f can only conflict with an edge of f's ring or of a component
     // nested in f (reaching any other edge crosses one of those first): one grid per face.
     std::unordered_map<std::uint32_t, EdgeGrid> grids;
@@ -804,6 +807,7 @@ class Subdivision {
   std::vector<std::uint32_t> unchecked_faces_;  ///< faces walked since the last remove_pinches
   std::vector<std::uint32_t> seen_;             ///< per node, the last pinch walk that met it
   std::uint32_t walks_ = 0;
+  std::size_t fewest_nested_ = SIZE_MAX;  ///< the fewest nested components a join pass found
   Repairs repairs_;
 };
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -104,6 +106,34 @@ TEST(PlanarSubdivision, SquaresWalledInByOthersAreJoinedInLaterPasses) {
   EXPECT_EQ(m.repairs.island, 0u);
   EXPECT_EQ(m.repairs.isolated, 0u);
   EXPECT_EQ(m.repairs.hole, 2u * rows * rows);
+  EXPECT_EQ(m.nodes.size(), nodes.size());
+  test::expect_valid_subdivision(m);
+}
+
+/// Forty concentric thick C shapes in a square, their gaps on alternate sides: each is walled in
+/// by the one around it, so a pass joins a layer or two, and the innermost need far more passes
+/// than any fixed limit gave. Every one is joined, none removed.
+TEST(PlanarSubdivision, ComponentsNestedLayersDeepAreAllJoined) {
+  constexpr int layers = 40, arc = 32;
+  constexpr double side = 3 * layers + 10;
+  std::vector<Vec<2>> nodes{{-side, -side}, {side, -side}, {side, side}, {-side, side}};
+  std::vector<MeshEdge> edges{{0, 1, contour}, {1, 2, contour}, {2, 3, contour}, {3, 0, contour}};
+  for (int layer = 0; layer < layers; ++layer) {
+    const double r = 3 + 3 * layer, gap = layer % 2 == 0 ? std::numbers::pi : 0;
+    const auto n = static_cast<std::uint32_t>(nodes.size());
+    for (const double radius : {r, r + 1}) {
+      for (int i = 0; i <= arc; ++i) {
+        const int k = radius == r ? i : arc - i;  // out along the inner arc, back along the outer
+        const double t = gap + 0.35 + (2 * std::numbers::pi - 0.7) * k / arc;
+        nodes.emplace_back(radius * std::cos(t), radius * std::sin(t));
+      }
+    }
+    const auto size = static_cast<std::uint32_t>(nodes.size()) - n;
+    for (std::uint32_t k = 0; k < size; ++k) edges.push_back({n + k, n + (k + 1) % size, contour});
+  }
+  const auto m = planar_subdivision(graph_of(nodes, edges));
+  EXPECT_EQ(m.repairs.island, 0u);
+  EXPECT_EQ(m.repairs.hole, 2u * layers);
   EXPECT_EQ(m.nodes.size(), nodes.size());
   test::expect_valid_subdivision(m);
 }
