@@ -1,5 +1,5 @@
 add_executable(cdfmesh
-  case_command.cpp command_line.cpp field_command.cpp main.cpp query_command.cpp
+  case_command.cpp command_line.cpp field_command.cpp heap.cpp main.cpp query_command.cpp
   spatial_input.cpp staged_output.cpp surface_command.cpp voronoi_command.cpp write_field.cpp write_surface.cpp
   write_voronoi.cpp)
 target_compile_definitions(cdfmesh PRIVATE CDFMESH_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/heap.h"
 #include "core/errors.h"
 #include "core/text_fields.h"
 
@@ -31,6 +32,7 @@ constexpr const char* help =
 }  // namespace
 
 int main(int argc, char** argv) {
+  cdf::app::keep_heap_warm();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     std::fputs(help, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
