@@ -97,8 +97,8 @@ int LeafSampler<D>::corner(const std::array<int, D>& c) const {
 template <int D>
 void LeafSampler<D>::sample(NodeId leaf, std::span<const PointId> candidates) {
   assert(!candidates.empty());
-  const Node<D>& node = field_.tree().node(leaf);
-  for (int i = 0; i < D; ++i) field_.tree().sub_edges(node, i, parts_, edges_[i].data());
+  node_ = field_.tree().node(leaf);
+  for (int i = 0; i < D; ++i) field_.tree().sub_edges(node_, i, parts_, edges_[i].data());
   // The grids' rows are a few values long: with their length known statically they unroll.
   switch (parts_) {
     case 1:
@@ -202,10 +202,18 @@ void LeafSampler<D>::axis_terms(const Vec<D>& x, CornerAxes& corner_axis, SubAxe
 
 template <int D>
 Vec<D> LeafSampler<D>::sub_midpoint(int s) const {
-  const std::array<int, D> at = sub_index(s);
-  Vec<D> mid;
-  for (int i = 0; i < D; ++i) mid[i] = 0.5 * (edges_[i][at[i]] + edges_[i][at[i] + 1]);
-  return mid;
+  std::array<std::uint64_t, D> odd;
+  for (int i = 0; i < D; ++i) odd[i] = 2 * std::uint64_t(sub_at_[s][i]) + 1;
+  return mean_midpoint(odd, 1);
+}
+
+template <int D>
+Vec<D> LeafSampler<D>::mean_midpoint(const std::array<std::uint64_t, D>& odd_sum,
+                                     std::uint64_t count) const {
+  Vec<D> x;
+  for (int i = 0; i < D; ++i)
+    x[i] = field_.tree().sub_coord(node_, i, odd_sum[i], 2 * std::uint64_t(parts_) * count);
+  return x;
 }
 
 template <int D>

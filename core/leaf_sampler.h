@@ -33,6 +33,11 @@ class LeafSampler {
   double sub_corner_max2(int s) const { return sub_max2_[s]; }
   bool crosses(int s, double d2) const { return sub_min2(s) <= d2 && d2 <= sub_corner_max2(s); }
   Vec<D> sub_midpoint(int s) const;
+  /// The mean of the midpoints of the sub-boxes at positions i, given as the sum over them of
+  /// 2 i + 1 per axis, and their number. Exact and then correctly rounded (Tree::sub_coord):
+  /// points that coincide as rationals, such as a mean that is itself a midpoint or midpoints
+  /// of different leaves' sub-boxes, coincide bit for bit.
+  Vec<D> mean_midpoint(const std::array<std::uint64_t, D>& odd_sum, std::uint64_t count) const;
   /// Whether the corners of sub-box s have nearest points of different objects.
   bool objects_differ(int s) const;
 
@@ -48,6 +53,7 @@ class LeafSampler {
 
   const Field<D>& field_;
   int parts_;
+  Node<D> node_{};                            ///< the leaf sampled last
   std::array<std::vector<double>, D> edges_;  ///< sub-box edges along each axis, parts + 1
   /// One candidate's squared axis distances, for a number of parts not known statically.
   std::array<std::vector<double>, D> corner_axis_, sub_axis_;

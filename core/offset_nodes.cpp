@@ -1,6 +1,8 @@
 #include "core/offset_nodes.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 
 #include "core/leaf_sampler.h"
 
@@ -109,12 +111,12 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
     if (k == levels2.end() || *k > hi) continue;
     sampler.sample(id, nearest.of(leaf));
     for (; k != levels2.end() && *k <= hi; ++k) {
-      Vec<D> sum = Vec<D>::Zero();
-      int holding = 0;
+      std::array<std::uint64_t, D> odd_sum{};  // per axis, 2 i + 1 summed over positions i
+      std::uint64_t holding = 0;
       sides.add_node();
       for (int sub = 0; sub < sampler.sub_count(); ++sub) {
         if (!sampler.crosses(sub, *k)) continue;
-        sum += sampler.sub_midpoint(sub);
+        for (int i = 0; i < D; ++i) odd_sum[i] += 2 * std::uint64_t(sampler.sub_index(sub)[i]) + 1;
         ++holding;
         sides.mark(sampler.sub_index(sub));
       }
@@ -122,7 +124,7 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
         sides.drop_last();
         continue;
       }
-      out.position.push_back(sum / holding);
+      out.position.push_back(sampler.mean_midpoint(odd_sum, holding));
       out.level.push_back(static_cast<int>(k - levels2.begin()));
       out.leaf.push_back(leaf);
     }

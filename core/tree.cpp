@@ -65,10 +65,8 @@ Box<D> Tree<D>::box(const Node<D>& n) const {
 
 template <int D>
 void Tree<D>::sub_edges(const Node<D>& n, int axis, int parts, double* out) const {
-  const std::uint64_t s = cells(n.level);
-  const auto refine = static_cast<std::uint64_t>(parts);
   for (int k = 0; k <= parts; ++k)
-    out[k] = lattice_coord(axis, refine * n.anchor[axis] + std::uint64_t(k) * s, refine);
+    out[k] = sub_coord(n, axis, std::uint64_t(k), std::uint64_t(parts));
 }
 
 template <int D>

@@ -65,6 +65,15 @@ class Tree {
   double lattice_coord(int axis, std::uint64_t t, std::uint64_t refine = 1) const;
   /// The N+1 edges along `axis` of a node's box split into N equal parts: out[0..N].
   void sub_edges(const Node<D>& n, int axis, int parts, double* out) const;
+  /// The coordinate along `axis` at the fraction numerator / denominator of a node's side from
+  /// its low corner, correctly rounded from the exact position: positions equal as rationals
+  /// are equal bit for bit, whichever node and fraction give them.
+  /// @pre denominator << max_depth and the lattice position stay below 2^53
+  double sub_coord(const Node<D>& n, int axis, std::uint64_t numerator,
+                   std::uint64_t denominator) const {
+    return lattice_coord(axis, denominator * n.anchor[axis] + numerator * cells(n.level),
+                         denominator);
+  }
 
   /// Leaves in Morton order (depth-first, children in index order).
   std::vector<NodeId> leaves() const;

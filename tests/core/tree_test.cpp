@@ -75,6 +75,22 @@ TYPED_TEST(TreeTest, SubEdgesNestAcrossLevels) {
   }
 }
 
+TYPED_TEST(TreeTest, SubCoordsEqualAsRationalsAreEqualBitForBit) {
+  constexpr int D = TypeParam::value;
+  Tree<D> t(Vec<D>::Constant(0.1), 0.7);
+  t.split(Tree<D>::root());
+  const Node<D>& root = t.node(Tree<D>::root());
+  const Node<D>& high = t.node(t.child(Tree<D>::root(), Dim<D>::children - 1));  // upper half
+  for (const std::uint64_t parts : {3, 5, 7, 11}) {
+    for (std::uint64_t k = 0; k < parts; ++k) {
+      const double mid = t.sub_coord(high, 0, 2 * k + 1, 2 * parts);
+      // The same point as a fraction of the root, and as the mean of three midpoints around it.
+      EXPECT_EQ(mid, t.sub_coord(root, 0, 2 * parts + 2 * k + 1, 4 * parts));
+      EXPECT_EQ(mid, t.sub_coord(high, 0, 3 * (2 * k + 1), 6 * parts));
+    }
+  }
+}
+
 TYPED_TEST(TreeTest, LocateFindsTheLeafHoldingAPoint) {
   constexpr int D = TypeParam::value;
   const Tree<D> t = random_tree<D>(2, 400);
