@@ -1,5 +1,6 @@
 #include "algorithms/surface_stats.h"
 
+#include <cmath>
 #include <set>
 
 #include "core/text_fields.h"
@@ -8,8 +9,10 @@
 namespace cdf {
 namespace {
 
+/// JSON has no infinity: a polygon whose area doubles cannot resolve has an unbounded aspect
+/// ratio, written as null.
 std::string short_real(double v) {
-  return format_real(v, 6);
+  return std::isfinite(v) ? format_real(v, 6) : "null";
 }
 
 }  // namespace
@@ -42,8 +45,9 @@ void write_surface_stats(const SurfaceMesh& r, std::ostream& out) {
       << ",\n  \"repairs\": {\"coincident\": " << rep.coincident
       << ", \"crossing\": " << rep.crossing << ", \"hanging\": " << rep.hanging
       << ", \"bridge\": " << rep.bridge << ", \"pinch\": " << rep.pinch
-      << ", \"hole\": " << rep.hole << ", \"island\": " << rep.island
-      << ", \"isolated\": " << rep.isolated << ", \"total\": " << rep.total() << "}"
+      << ", \"sliver\": " << rep.sliver << ", \"hole\": " << rep.hole
+      << ", \"island\": " << rep.island << ", \"isolated\": " << rep.isolated
+      << ", \"total\": " << rep.total() << "}"
       << ",\n  \"seconds\": ";
   write_seconds_json(r.seconds, out);
   out << "\n}\n";

@@ -65,6 +65,9 @@ bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const Vec<2>&
 constexpr std::uint32_t none = UINT32_MAX;
 constexpr int max_stalled_joining_passes = 16;
 constexpr std::size_t max_bridge_tries = 64;
+/// Below this sine of a corner's angle, the corner is a sliver: far below any angle the meshing
+/// makes (its smallest are around 1e-3), far above what rounding leaves of collinear nodes.
+constexpr double sliver_sine = 1e-9;
 
 /// An edge with its ends' coordinates, for the conflict tests of the planar repair. Nodes at
 /// equal coordinates are merged before, so ends are the same point exactly when the same node.
@@ -515,9 +518,27 @@ class Subdivision {
     return edges_[e].kind == EdgeKind::joining ? -1 : static_cast<int>(edges_[e].kind);
   }
 
-  /// Removes, in every bounded face that meets itself at a node, the weakest edge there. Each
-  /// face's choice depends on the traced faces only, so the faces' order does not matter; the
-  /// faces to check are those walked since the last call that are still traced.
+  /// The longer edge at a node where face f's boundary turns back on itself within a rounding
+  /// (an angle below sliver_sine), from half-edge h into the node and h's next out of it;
+  /// `none` if the angle is larger or the longer edge joins a nested component.
+  std::uint32_t sliver_edge(std::uint32_t h) const {
+    const std::uint32_t out = next(h);
+    const Vec<2>& v = xy_[dest(h)];
+    const Vec<2> back = xy_[origin(h)] - v, ahead = xy_[dest(out)] - v;
+    const double cross = ahead.x() * back.y() - ahead.y() * back.x();
+    if (ahead.dot(back) <= 0 || std::abs(cross) > sliver_sine * ahead.norm() * back.norm() ||
+        orient(v, xy_[dest(out)], xy_[origin(h)]) <= 0)
+      return none;
+    const std::uint32_t longer = ahead.squaredNorm() > back.squaredNorm() ? out / 2 : h / 2;
+    return edges_[longer].kind == EdgeKind::joining ? none : longer;
+  }
+
+  /// Removes, in every bounded face that meets itself at a node, the weakest edge there, and in
+  /// every other bounded face with a sliver corner (two edges at an angle too small to be
+  /// anything but rounding: a node within a rounding of the other edge), the longer of them,
+  /// which joins the sliver to the face beyond. Each face's choice depends on the traced faces
+  /// only, so the faces' order does not matter; the faces to check are those walked since the
+  /// last call that are still traced.
   bool remove_pinches() {
     bool any = false;
     seen_.resize(xy_.size(), 0);
@@ -525,17 +546,26 @@ class Subdivision {
       if (!face_alive_[f] || !bounded_[f] || pinch_free_[f]) continue;
       const std::uint32_t walk = ++walks_;
       const std::uint32_t h0 = face_first_[f];
-      std::uint32_t h = h0, pinch = none;
+      std::uint32_t h = h0, pinch = none, sliver = none;
       do {
         if (seen_[origin(h)] == walk) {
           pinch = origin(h);
           break;
         }
         seen_[origin(h)] = walk;
+        if (sliver == none) sliver = sliver_edge(h);
         h = next(h);
       } while (h != h0);
-      if (pinch == none) {
+      if (pinch == none && sliver == none) {
         pinch_free_[f] = 1;  // until it loses an edge
+        continue;
+      }
+      if (pinch == none) {
+        if (alive_[sliver]) {
+          kill(sliver);
+          ++repairs_.sliver;
+          any = true;
+        }
         continue;
       }
       std::uint32_t worst = none;

@@ -19,13 +19,14 @@ struct Repairs {
   std::size_t hanging = 0;     ///< edges removed that bounded no face (a free end)
   std::size_t bridge = 0;      ///< edges removed with the same face on both sides
   std::size_t pinch = 0;       ///< edges removed where a face met itself at a node
+  std::size_t sliver = 0;      ///< edges removed where a face's corner was a rounding wide
   std::size_t hole = 0;        ///< edges added to join a nested component to the face around it
   std::size_t island = 0;      ///< edges removed with a nested component no edge could join
-                               ///< (or still nested after 16 passes of the repair loop)
+                               ///< (or after 16 joining passes that joined none for good)
   std::size_t isolated = 0;    ///< nodes dropped for having no edge left
 
   std::size_t total() const {
-    return coincident + crossing + hanging + bridge + pinch + hole + island + isolated;
+    return coincident + crossing + hanging + bridge + pinch + sliver + hole + island + isolated;
   }
 };
 

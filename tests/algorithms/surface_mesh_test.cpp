@@ -8,8 +8,10 @@
 #include "algorithms/cases.h"
 #include "core/errors.h"
 #include "core/random_points.h"
+#include "core/robust_predicates.h"
 #include "dim2/generators.h"
 #include "dim2/image_surface.h"
+#include "dim2/mesh_quality.h"
 #include "tests/dim2/mesh_oracle.h"
 
 namespace cdf {
@@ -36,6 +38,23 @@ void expect_sound(const SurfaceMesh& r, double min_leaf) {
     if (std::abs(surface_distance(*r.points, r.mesh.nodes[n]) - r.levels[k]) > diagonal) ++far;
   }
   EXPECT_EQ(far, 0u) << "nodes farther than a leaf diagonal from their level";
+  // No polygon has a corner only a rounding wide, nor an area doubles cannot tell from zero.
+  std::size_t slivers = 0, flat = 0;
+  for (std::size_t p = 0; p < r.mesh.polygon_count(); ++p) {
+    const std::uint32_t b = r.mesh.polygon_begin[p], n = r.mesh.polygon_begin[p + 1] - b;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Vec<2>& u = r.mesh.nodes[r.mesh.polygon_nodes[b + (i + n - 1) % n]];
+      const Vec<2>& v = r.mesh.nodes[r.mesh.polygon_nodes[b + i]];
+      const Vec<2>& w = r.mesh.nodes[r.mesh.polygon_nodes[b + (i + 1) % n]];
+      const Vec<2> back = u - v, ahead = w - v;
+      const double cross = ahead.x() * back.y() - ahead.y() * back.x();
+      slivers += ahead.dot(back) > 0 && orient(v, w, u) > 0 &&
+                 std::abs(cross) <= 1e-9 * ahead.norm() * back.norm();
+    }
+    flat += !(polygon_area(r.mesh, p) > 0);
+  }
+  EXPECT_EQ(slivers, 0u) << "polygon corners narrower than 1e-9 radians";
+  EXPECT_EQ(flat, 0u) << "polygons of no area in double precision";
   // The correspondence kinds partition the correspondence edges.
   const CorrespondenceKinds kinds = classify_correspondences(r.mesh);
   std::size_t correspondences = 0;
@@ -110,6 +129,22 @@ TEST(SurfaceMesh, RandomPointCloudsWithEveryMergeKindStayValid) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     expect_sound(r, job.min_leaf);
   }
+}
+
+/// Random points of several objects with every merge kind: merged nodes land on sub-box
+/// midpoints that level nodes of the same or a neighbouring leaf also reach. Computed apart,
+/// the two were an ulp apart and bounded polygons with corners of 1e-14 radians (22 here).
+TEST(SurfaceMesh, MergedAndLevelNodesThatCoincideLeaveNoSlivers) {
+  const PointSet<2> random = uniform_points<2>(300, 7);
+  std::vector<std::uint32_t> objects;
+  for (std::uint32_t p = 0; p < random.size(); ++p) objects.push_back(p % 5);
+  const std::vector<Vec<2>> coords(random.coords().begin(), random.coords().end());
+  SurfaceJob job;
+  job.levels = {0, 0.02, 0.04, 0.08};
+  job.min_leaf = 0.01;
+  job.merge = {true, true};
+  const SurfaceMesh r = mesh_surface({PointSet<2>(coords, objects), {}}, job);
+  expect_sound(r, job.min_leaf);
 }
 
 TEST(SurfaceMesh, ObjectsOfAPointCloudAreItsSurfaceComponents) {

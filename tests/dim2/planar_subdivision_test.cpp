@@ -217,6 +217,23 @@ TEST(PlanarSubdivision, RandomTangledGraphsBecomeValidSubdivisions) {
   EXPECT_GT(seen.hole, 0u);
 }
 
+/// A triangle whose apex lies 1e-13 above its base, on a square's top edge: valid in exact
+/// arithmetic, but its corners are only a rounding wide. The base goes, and the apex becomes a
+/// corner of the square.
+TEST(PlanarSubdivision, ASliverIsJoinedToThePolygonBeyondItsLongestEdge) {
+  const auto m = planar_subdivision(
+      graph_of({{0, 0}, {1, 0}, {1, -1}, {0, -1}, {0.5, 1e-13}}, {{0, 1, contour},
+                                                                  {1, 2, contour},
+                                                                  {2, 3, contour},
+                                                                  {3, 0, contour},
+                                                                  {0, 4, corr},
+                                                                  {4, 1, corr}}));
+  EXPECT_EQ(m.repairs.sliver, 1u);
+  EXPECT_EQ(m.polygon_count(), 1u);
+  EXPECT_EQ(m.nodes.size(), 5u);
+  test::expect_valid_subdivision(m);
+}
+
 TEST(PlanarSubdivision, TwoSquaresMeetingAtACornerAreTwoPolygons) {
   const auto m = planar_subdivision(
       graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 1}, {2, 2}, {1, 2}}, {{0, 1, contour},
