@@ -518,18 +518,19 @@ class Subdivision {
     return edges_[e].kind == EdgeKind::joining ? -1 : static_cast<int>(edges_[e].kind);
   }
 
-  /// The longer edge at a node where face f's boundary turns back on itself within a rounding
-  /// (an angle below sliver_sine), from half-edge h into the node and h's next out of it;
-  /// `none` if the angle is larger or the longer edge joins a nested component.
-  std::uint32_t sliver_edge(std::uint32_t h) const {
-    const std::uint32_t out = next(h);
+  /// The longer edge at a node where a face's boundary turns back on itself within a rounding
+  /// (an angle below sliver_sine), from half-edge h into the node and `out`, h's next, out of
+  /// it; `none` if the angle is larger or the longer edge joins a nested component.
+  std::uint32_t sliver_edge(std::uint32_t h, std::uint32_t out) const {
     const Vec<2>& v = xy_[dest(h)];
     const Vec<2> back = xy_[origin(h)] - v, ahead = xy_[dest(out)] - v;
     const double cross = ahead.x() * back.y() - ahead.y() * back.x();
-    if (ahead.dot(back) <= 0 || std::abs(cross) > sliver_sine * ahead.norm() * back.norm() ||
+    const double back2 = back.squaredNorm(), ahead2 = ahead.squaredNorm();
+    // Squared, so no root: most corners fail the first test, and only slivers reach orient.
+    if (cross * cross > sliver_sine * sliver_sine * ahead2 * back2 || ahead.dot(back) <= 0 ||
         orient(v, xy_[dest(out)], xy_[origin(h)]) <= 0)
       return none;
-    const std::uint32_t longer = ahead.squaredNorm() > back.squaredNorm() ? out / 2 : h / 2;
+    const std::uint32_t longer = ahead2 > back2 ? out / 2 : h / 2;
     return edges_[longer].kind == EdgeKind::joining ? none : longer;
   }
 
@@ -553,8 +554,9 @@ class Subdivision {
           break;
         }
         seen_[origin(h)] = walk;
-        if (sliver == none) sliver = sliver_edge(h);
-        h = next(h);
+        const std::uint32_t out = next(h);
+        if (sliver == none) sliver = sliver_edge(h, out);
+        h = out;
       } while (h != h0);
       if (pinch == none && sliver == none) {
         pinch_free_[f] = 1;  // until it loses an edge
