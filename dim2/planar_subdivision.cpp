@@ -673,36 +673,76 @@ class Subdivision {
             c, [&](std::uint32_t h) { grid.insert(h / 2, xy_[origin(h)], xy_[dest(h)]); });
       return grid;
     };
-    std::unordered_map<std::uint32_t, PointGrid> ring_grids;  // by face, as islands need them
-    const auto join_on = [&](std::uint32_t o, std::uint32_t around, std::size_t tries) {
-      const PointGrid& near = ring_grids.try_emplace(around, xy_, ring(around)).first->second;
-      return bridge_twice(face_nodes(o), near, grid_in(around), tries);
+    // A bridge's far end is a node of the ring, or of an island joined to it in this pass: a
+    // bridge that crosses nothing ends on the face it starts in, whichever of the two.
+    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> targets;  // by face around
+    std::unordered_map<std::uint32_t, PointGrid> target_grids;  // built as islands need them
+    const auto target_grid = [&](std::uint32_t f) -> const PointGrid& {
+      const auto found = target_grids.find(f);
+      if (found != target_grids.end()) return found->second;
+      auto [at, fresh] = targets.try_emplace(f);
+      if (fresh) at->second.assign(ring(f).begin(), ring(f).end());
+      return target_grids.try_emplace(f, xy_, at->second).first->second;
+    };
+    const auto join_on = [&](std::uint32_t o, std::uint32_t around, std::size_t tries,
+                             double& reach2) {
+      const std::vector<std::uint32_t> island = face_nodes(o);
+      if (!bridge_twice(island, target_grid(around), grid_in(around), tries, reach2)) return false;
+      targets[around].insert(targets[around].end(), island.begin(), island.end());
+      target_grids.erase(around);
+      return true;
+    };
+    struct Waiting {
+      std::uint32_t o, around;
+      double reach2;  ///< the squared length of the farthest pair tried
     };
     bool joined = false;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> stranded;  // not joined this pass
+    std::vector<Waiting> stranded;                               // not joined this pass
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> fresh;  // joined, not yet followed up
+    std::unordered_map<std::uint32_t, std::vector<std::size_t>> waiting_in;  // by face around
     for (const auto& [o, around] : nested) {
-      if (join && join_on(o, around, max_bridge_tries)) {
-        joined = true;
+      double reach2 = HUGE_VAL;
+      if (join && join_on(o, around, max_bridge_tries, reach2)) {
+        fresh.emplace_back(o, around);
         continue;
       }
-      stranded.emplace_back(o, around);
+      waiting_in[around].push_back(stranded.size());
+      stranded.push_back({o, around, reach2});
     }
+    // New targets change an island's nearest pairs only within its farthest pair tried (new
+    // bridges only block more): those islands are tried again at once, so that a nest of
+    // walled-in components is joined layer by layer in one pass.
+    while (!fresh.empty()) {
+      const auto [j, around] = fresh.back();
+      fresh.pop_back();
+      joined = true;
+      for (const std::size_t i : waiting_in[around]) {
+        Waiting& w = stranded[i];
+        if (w.o == none || min_dist2<2>(face_box_[w.o], face_box_[j]) > w.reach2) continue;
+        if (join_on(w.o, around, max_bridge_tries, w.reach2)) {
+          fresh.emplace_back(w.o, around);
+          w.o = none;
+        }
+      }
+    }
+    std::erase_if(stranded, [](const Waiting& w) { return w.o == none; });
     // A component walled in by others may reach one joined in this pass once the faces are
     // traced again. When no nearest pair joined anything, ever more pairs are tried, all of
     // them at last, so that a component is removed only when no two bridges reach it.
     const auto join_on_any_pair = [&](std::uint32_t o, std::uint32_t around) {
       const std::size_t all = face_size(o) * ring(around).size();
       for (std::size_t tries = 4 * max_bridge_tries;; tries *= 4) {
-        if (join_on(o, around, tries)) return true;
+        double reach2 = HUGE_VAL;
+        if (join_on(o, around, tries, reach2)) return true;
         if (tries >= all) return false;
       }
     };
     if (!joined && join)
-      for (const auto& [o, around] : stranded) joined |= join_on_any_pair(o, around);
+      for (const Waiting& w : stranded) joined |= join_on_any_pair(w.o, w.around);
     if (joined) return true;
     const EdgesByComponent edges_of(*this, components);
-    for (const auto& [o, around] : stranded) {
-      for (const std::uint32_t e : edges_of.of(component_of_face[o])) {
+    for (const Waiting& w : stranded) {
+      for (const std::uint32_t e : edges_of.of(component_of_face[w.o])) {
         if (!alive_[e]) continue;
         kill(e);
         ++repairs_.island;
@@ -738,9 +778,10 @@ class Subdivision {
   }
 
   /// Joins the island to the ring around it by the two shortest edges that cross nothing
-  /// and share no end, among the `tries` nearest pairs of island and ring nodes.
+  /// and share no end, among the `tries` nearest pairs of island nodes and `around`'s; `reach2` is
+  /// set to the squared length of the farthest pair tried (infinite if that was every pair).
   bool bridge_twice(std::span<const std::uint32_t> island, const PointGrid& around, EdgeGrid& grid,
-                    std::size_t tries) {
+                    std::size_t tries, double& reach2) {
     // A pass tries only the nearest pairs first: a component none of them joins may wait for
     // the next pass, when the components walling it in may have joined (testing every pair of
     // island and ring made a 128 x 128 checkerboard take minutes). The nearest pairs overall
@@ -759,6 +800,7 @@ class Subdivision {
       within2 = std::get<0>(pairs.back());
     }
     std::sort(pairs.begin(), pairs.end());
+    reach2 = within2;
     std::uint32_t first = none;
     for (const auto& [d2, u, w] : pairs) {
       if (first != none && (edges_[first].a == u || edges_[first].b == w)) continue;
