@@ -73,17 +73,6 @@ double min_dist2(const Vec<D>& p, const Box<D>& b) {
   return s;
 }
 
-/// Squared distance between the nearest points of two boxes, zero if they meet.
-template <int D>
-double min_dist2(const Box<D>& a, const Box<D>& b) {
-  double s = 0;
-  for (int i = 0; i < D; ++i) {
-    const double d = std::max({a.lo[i] - b.hi[i], 0.0, b.lo[i] - a.hi[i]});
-    s += d * d;
-  }
-  return s;
-}
-
 /// Squared distance from p to the farthest corner of the box.
 template <int D>
 double max_dist2(const Vec<D>& p, const Box<D>& b) {

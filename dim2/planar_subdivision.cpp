@@ -718,7 +718,7 @@ class Subdivision {
       joined = true;
       for (const std::size_t i : waiting_in[around]) {
         Waiting& w = stranded[i];
-        if (w.o == none || min_dist2<2>(face_box_[w.o], face_box_[j]) > w.reach2) continue;
+        if (w.o == none || box_dist2<2>(face_box_[w.o], face_box_[j]) > w.reach2) continue;
         if (join_on(w.o, around, max_bridge_tries, w.reach2)) {
           fresh.emplace_back(w.o, around);
           w.o = none;
