@@ -675,21 +675,13 @@ class Subdivision {
     };
     // A bridge's far end is a node of the ring, or of an island joined to it in this pass: a
     // bridge that crosses nothing ends on the face it starts in, whichever of the two.
-    std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> targets;  // by face around
-    std::unordered_map<std::uint32_t, PointGrid> target_grids;  // built as islands need them
-    const auto target_grid = [&](std::uint32_t f) -> const PointGrid& {
-      const auto found = target_grids.find(f);
-      if (found != target_grids.end()) return found->second;
-      auto [at, fresh] = targets.try_emplace(f);
-      if (fresh) at->second.assign(ring(f).begin(), ring(f).end());
-      return target_grids.try_emplace(f, xy_, at->second).first->second;
-    };
+    std::unordered_map<std::uint32_t, PointGrid> targets;  // by face, as islands need them
     const auto join_on = [&](std::uint32_t o, std::uint32_t around, std::size_t tries,
                              double& reach2) {
       const std::vector<std::uint32_t> island = face_nodes(o);
-      if (!bridge_twice(island, target_grid(around), grid_in(around), tries, reach2)) return false;
-      targets[around].insert(targets[around].end(), island.begin(), island.end());
-      target_grids.erase(around);
+      PointGrid& near = targets.try_emplace(around, xy_, ring(around)).first->second;
+      if (!bridge_twice(island, near, grid_in(around), tries, reach2)) return false;
+      for (const std::uint32_t u : island) near.insert(u);
       return true;
     };
     struct Waiting {

@@ -33,6 +33,14 @@ class PointGrid {
     for (const std::uint32_t id : ids) ids_[fill[cells_.index(xy[id])]++] = id;
   }
 
+  /// Adds the point xy[id]; the cells stay as they were built.
+  void insert(std::uint32_t id) {
+    if (head_.empty()) head_.assign(cells_.size(), none);
+    const std::size_t cell = cells_.index(xy_[id]);
+    added_.push_back({id, head_[cell]});
+    head_[cell] = static_cast<std::uint32_t>(added_.size() - 1);
+  }
+
   /// The k points nearest q among those whose id `keep` accepts and whose squared distance is
   /// at most `within2` (all of them if fewer), ordered by (squared distance, id).
   template <class Keep>
@@ -79,10 +87,13 @@ class PointGrid {
   template <class Keep>
   void collect(const Vec<2>& q, std::size_t cell, std::vector<Hit>& hits, Keep& keep,
                double within2) const {
-    for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) {
-      const double d2 = dist2<2>(q, xy_[ids_[i]]);
-      if (d2 <= within2 && keep(ids_[i])) hits.emplace_back(d2, ids_[i]);
-    }
+    const auto consider = [&](std::uint32_t id) {
+      const double d2 = dist2<2>(q, xy_[id]);
+      if (d2 <= within2 && keep(id)) hits.emplace_back(d2, id);
+    };
+    for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) consider(ids_[i]);
+    if (head_.empty()) return;
+    for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
   }
   /// A lower bound of q's distance to every cell outside the (2r + 1)^2 block about (cx, cy),
   /// less a margin for the rounding of GridCells::of; HUGE_VAL once the block covers the grid.
@@ -97,9 +108,16 @@ class PointGrid {
     return reach == HUGE_VAL ? reach : std::max(0.0, reach - 1e-6 * cells_.side());
   }
 
+  static constexpr std::uint32_t none = UINT32_MAX;
+  struct Added {
+    std::uint32_t id, next;  ///< the point, and the one added before it to its cell
+  };
+
   std::span<const Vec<2>> xy_;
   GridCells cells_;
   std::vector<std::uint32_t> begin_, ids_;
+  std::vector<std::uint32_t> head_;  ///< per cell, its last added point; empty until one is
+  std::vector<Added> added_;
 };
 
 }  // namespace cdf
