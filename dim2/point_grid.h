@@ -25,17 +25,21 @@ class PointGrid {
   /// Indexes the points xy[id] for id in `ids`.
   PointGrid(std::span<const Vec<2>> xy, std::span<const std::uint32_t> ids)
       : xy_(xy), cells_(cells_for(xy, ids)) {
-    begin_.assign(cells_.size() + 1, 0);
-    for (const std::uint32_t id : ids) ++begin_[cells_.index(xy[id]) + 1];
-    std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
-    ids_.resize(ids.size());
-    std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
-    for (const std::uint32_t id : ids) ids_[fill[cells_.index(xy[id])]++] = id;
+    index(ids);
   }
 
-  /// Adds the point xy[id]; the cells stay as they were built.
+  /// Adds the point xy[id] to its cell; once as many were added as were indexed, the cells are
+  /// built again for all of them, so that a grid grown from a few points is not one of a few
+  /// huge cells (amortised constant time).
   void insert(std::uint32_t id) {
-    if (head_.empty()) head_.assign(cells_.size(), none);
+    if (added_.size() >= ids_.size()) {
+      std::vector<std::uint32_t> all = ids_;
+      for (const Added& a : added_) all.push_back(a.id);
+      all.push_back(id);
+      cells_ = cells_for(xy_, all);
+      index(all);
+      return;
+    }
     const std::size_t cell = cells_.index(xy_[id]);
     added_.push_back({id, head_[cell]});
     head_[cell] = static_cast<std::uint32_t>(added_.size() - 1);
@@ -76,6 +80,18 @@ class PointGrid {
   }
 
  private:
+  void index(std::span<const std::uint32_t> ids) {
+    begin_.assign(cells_.size() + 1, 0);
+    for (const std::uint32_t id : ids) ++begin_[cells_.index(xy_[id]) + 1];
+    std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
+    std::vector<std::uint32_t> sorted(ids.size());
+    std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
+    for (const std::uint32_t id : ids) sorted[fill[cells_.index(xy_[id])]++] = id;
+    ids_ = std::move(sorted);
+    head_.assign(cells_.size(), none);
+    added_.clear();
+  }
+
   /// About one point per cell, at most 1024 cells along an axis.
   static GridCells cells_for(std::span<const Vec<2>> xy, std::span<const std::uint32_t> ids) {
     if (ids.empty()) return {{Vec<2>::Zero(), Vec<2>::Ones()}, 1};
@@ -92,7 +108,6 @@ class PointGrid {
       if (d2 <= within2 && keep(id)) hits.emplace_back(d2, id);
     };
     for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) consider(ids_[i]);
-    if (head_.empty()) return;
     for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
   }
   /// A lower bound of q's distance to every cell outside the (2r + 1)^2 block about (cx, cy),
@@ -116,7 +131,7 @@ class PointGrid {
   std::span<const Vec<2>> xy_;
   GridCells cells_;
   std::vector<std::uint32_t> begin_, ids_;
-  std::vector<std::uint32_t> head_;  ///< per cell, its last added point; empty until one is
+  std::vector<std::uint32_t> head_;  ///< per cell, the last point added to it since indexing
   std::vector<Added> added_;
 };
 

@@ -55,6 +55,27 @@ TEST(PointGrid, FindsTheSameNearestPointsAsBruteForce) {
   }
 }
 
+/// Grown from two points, some added outside the box it was built over: after every insertion
+/// the grid answers as brute force over all points so far.
+TEST(PointGrid, InsertedPointsAreFoundAsIfIndexedFromTheStart) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Vec<2>> xy{{0, 0}, {0.1, 0.1}};
+  for (int i = 0; i < 300; ++i) xy.push_back((i % 7 == 0 ? 3.0 : 1.0) * Vec<2>(u(rng), u(rng)));
+  std::vector<std::uint32_t> ids{0, 1};
+  PointGrid grid(xy, ids);
+  std::vector<PointGrid::Hit> hits;
+  for (std::uint32_t id = 2; id < xy.size(); ++id) {
+    grid.insert(id);
+    ids.push_back(id);
+    const Vec<2> q = 2.0 * Vec<2>(u(rng), u(rng));
+    for (const std::size_t k : {1, 8, 64}) {
+      grid.nearest(q, k, hits, [](std::uint32_t) { return true; });
+      ASSERT_EQ(hits, brute_nearest(xy, ids, q, k, 0)) << "after " << id << " k " << k;
+    }
+  }
+}
+
 TEST(PointGrid, AllPointsOnOneLineOrOnePlace) {
   const std::vector<Vec<2>> xy{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 0}};
   const PointGrid line(xy, std::vector<std::uint32_t>{0, 1, 2, 3, 4});
