@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <numeric>
 #include <vector>
 
 #include "core/robust_predicates.h"
 #include "core/text_fields.h"
 #include "core/text_out.h"
 #include "core/vtu_text.h"
+#include "dim2/grid_cells.h"
 
 namespace cdf {
 void write_nodes_csv(const PolygonMesh& mesh, std::ostream& stream) {
@@ -79,26 +82,45 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
     return orient(at(prev[i]), at(i), at(next[i])) > 0;
   };
   // Only a corner that does not turn left can lie in an ear of a simple polygon, and a corner
-  // changes only when a neighbour is clipped: the list of such corners only shrinks.
+  // changes only when a neighbour is clipped: the reflex corners only become fewer. They are
+  // bucketed once in a grid over the polygon, so an ear test reads only the cells its box
+  // covers, not every reflex corner (quadratic in the polygons a joined checkerboard makes).
   std::vector<char> reflex(n);
   std::vector<std::uint32_t> concave;
+  Box<2> box{at(0), at(0)};
   for (std::uint32_t i = 0; i < n; ++i) {
     reflex[i] = !turns_left(i);
     if (reflex[i]) concave.push_back(i);
+    box.lo = box.lo.cwiseMin(at(i));
+    box.hi = box.hi.cwiseMax(at(i));
   }
+  const double per_axis = std::ceil(std::sqrt(double(concave.size()) + 1));
+  const GridCells cells(box, (box.hi - box.lo).maxCoeff() / per_axis);
+  std::vector<std::uint32_t> cell_begin(cells.size() + 1, 0), in_cell(concave.size());
+  for (const std::uint32_t j : concave) ++cell_begin[cells.index(at(j)) + 1];
+  std::partial_sum(cell_begin.begin(), cell_begin.end(), cell_begin.begin());
+  std::vector<std::uint32_t> fill(cell_begin.begin(), cell_begin.end() - 1);
+  for (const std::uint32_t j : concave) in_cell[fill[cells.index(at(j))]++] = j;
   const auto is_ear = [&](std::uint32_t i) {
     if (reflex[i]) return false;
     const std::uint32_t u = prev[i], w = next[i];
     const Vec<2>&a = at(u), &b = at(i), &c = at(w);
     const Vec<2> lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
-    return std::none_of(concave.begin(), concave.end(), [&](std::uint32_t j) {
-      if (!reflex[j] || j == u || j == w) return false;
-      const Vec<2>& p = at(j);
-      if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) return false;
-      return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
-    });
+    for (int y = cells.of(lo.y(), 1); y <= cells.of(hi.y(), 1); ++y) {
+      for (int x = cells.of(lo.x(), 0); x <= cells.of(hi.x(), 0); ++x) {
+        const std::size_t cell = cells.index(x, y);
+        for (std::uint32_t k = cell_begin[cell]; k < cell_begin[cell + 1]; ++k) {
+          const std::uint32_t j = in_cell[k];
+          if (!reflex[j] || j == u || j == w) continue;
+          const Vec<2>& p = at(j);
+          if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+          if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) return false;
+        }
+      }
+    }
+    return true;
   };
-  std::uint32_t i = 0, left = n, misses = 0, stale = 0;
+  std::uint32_t i = 0, left = n, misses = 0;
   while (left > 3) {
     // A simple polygon always has an ear; clipping without one only guards a broken invariant.
     if (!is_ear(i) && ++misses <= left) {
@@ -106,20 +128,11 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
       continue;
     }
     out.push_back({node(prev[i]), node(i), node(next[i])});
-    stale += reflex[i];
     reflex[i] = 0;
     next[prev[i]] = next[i];
     prev[next[i]] = prev[i];
-    for (const std::uint32_t j : {prev[i], next[i]}) {
-      if (reflex[j] && turns_left(j)) {
-        reflex[j] = 0;
-        ++stale;
-      }
-    }
-    if (2 * std::size_t{stale} > concave.size()) {
-      std::erase_if(concave, [&](std::uint32_t j) { return !reflex[j]; });
-      stale = 0;
-    }
+    for (const std::uint32_t j : {prev[i], next[i]})
+      if (reflex[j] && turns_left(j)) reflex[j] = 0;
     i = prev[i];
     --left;
     misses = 0;
