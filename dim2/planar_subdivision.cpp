@@ -688,7 +688,6 @@ class Subdivision {
       std::uint32_t o, around;
       double reach2;  ///< the squared length of the farthest pair tried
     };
-    bool joined = false;
     std::vector<Waiting> stranded;                               // not joined this pass
     std::vector<std::pair<std::uint32_t, std::uint32_t>> fresh;  // joined, not yet followed up
     std::unordered_map<std::uint32_t, std::vector<std::size_t>> waiting_in;  // by face around
@@ -704,10 +703,10 @@ class Subdivision {
     // New targets change an island's nearest pairs only within its farthest pair tried (new
     // bridges only block more): those islands are tried again at once, so that a nest of
     // walled-in components is joined layer by layer in one pass.
+    bool joined = !fresh.empty();
     while (!fresh.empty()) {
       const auto [j, around] = fresh.back();
       fresh.pop_back();
-      joined = true;
       for (const std::size_t i : waiting_in[around]) {
         Waiting& w = stranded[i];
         if (w.o == none || box_dist2<2>(face_box_[w.o], face_box_[j]) > w.reach2) continue;
