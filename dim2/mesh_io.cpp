@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "core/robust_predicates.h"
@@ -87,13 +88,11 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
   // covers, not every reflex corner (quadratic in the polygons a joined checkerboard makes).
   std::vector<char> reflex(n);
   std::vector<std::uint32_t> concave;
-  Box<2> box{at(0), at(0)};
   for (std::uint32_t i = 0; i < n; ++i) {
     reflex[i] = !turns_left(i);
     if (reflex[i]) concave.push_back(i);
-    box.lo = box.lo.cwiseMin(at(i));
-    box.hi = box.hi.cwiseMax(at(i));
   }
+  const Box<2> box = Box<2>::around(mesh.nodes, std::span(mesh.polygon_nodes).subspan(first, n));
   const double per_axis = std::ceil(std::sqrt(double(concave.size()) + 1));
   const GridCells cells(box, (box.hi - box.lo).maxCoeff() / per_axis);
   std::vector<std::uint32_t> cell_begin(cells.size() + 1, 0), in_cell(concave.size());

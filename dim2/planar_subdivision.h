@@ -22,7 +22,7 @@ struct Repairs {
   std::size_t sliver = 0;      ///< edges removed where a face's corner was a rounding wide
   std::size_t hole = 0;        ///< edges added to join a nested component to the face around it
   std::size_t island = 0;      ///< edges removed with a nested component no edge could join
-                               ///< (or after 16 joining passes that joined none for good)
+                               ///< (or after 16 joining passes without progress)
   std::size_t isolated = 0;    ///< nodes dropped for having no edge left
 
   std::size_t total() const {
