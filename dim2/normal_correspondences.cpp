@@ -1,8 +1,11 @@
 #include "dim2/normal_correspondences.h"
 
 #include <algorithm>
+#include <cassert>
 #include <limits>
 #include <numeric>
+
+#include "dim2/point_grid.h"
 
 namespace cdf {
 namespace {
@@ -80,6 +83,13 @@ class FloodFill {
     std::vector<std::uint32_t> fill(node_begin_.begin(), node_begin_.end() - 1);
     for (std::uint32_t n = 0; n < graph.size(); ++n)
       nodes_[fill[graph.leaf_of[n]]++] = {graph.level_of[n], n};
+    std::vector<std::vector<std::uint32_t>> found(s.levels.size() + 1);
+    for (std::uint32_t leaf = 0; leaf < leaves_.size(); ++leaf)
+      for (std::uint32_t i = node_begin_[leaf]; i < node_begin_[leaf + 1]; ++i)
+        if (const auto [level, n] = nodes_[i]; node_at(leaf, level) == n)
+          found[grid_of(level)].push_back(n);
+    grids_.reserve(found.size());
+    for (const auto& ids : found) grids_.emplace_back(graph.xy, ids);
   }
 
   /// The node of `target` nearest x (lowest number among ties) in the leaves reachable from
@@ -110,19 +120,80 @@ class FloodFill {
     std::int32_t last;    ///< the highest level k with d_k^2 <= dmax2
   };
 
-  /// Leaves are visited nearest box first, and the search stops once no box left to visit is
-  /// nearer than the best node: none of them can hold a nearer one.
+  /// The flood's answer. The node of `target` nearest x anywhere is that answer whenever the
+  /// flood would reach its leaf through leaves no farther from x than it (the flood pops all of
+  /// those before it stops); a walk toward it proves that in a few leaves where the flood pops a
+  /// disc of them. Only when the walk fails does the flood run.
   template <class InBand>
   std::uint32_t search(std::uint32_t start, const Vec<2>& x, int target, InBand in_band) {
+    const std::uint32_t guess = nearest_of_level(x, target);
+    if (guess == MeshGraph::none) return guess;
+    if (!reaches(start, x, guess, in_band)) return flood(start, x, target, in_band);
+#ifndef NDEBUG
+    const std::uint32_t flooded = flood(start, x, target, in_band);
+    assert(flooded == guess);  // what the walk proved
+#endif
+    return guess;
+  }
+
+  /// The node of `level` nearest x, lowest number among ties, among those node_at finds.
+  std::uint32_t nearest_of_level(const Vec<2>& x, int level) const {
+    const std::uint32_t n = grids_[grid_of(level)].nearest(x).second;
+    return n == PointGrid::none ? MeshGraph::none : n;
+  }
+  static std::size_t grid_of(int level) {
+    return static_cast<std::size_t>(level == merged_level ? 0 : level + 1);
+  }
+
+  /// Whether the leaf of node m is joined to `start` by leaves the flood from x admits while
+  /// its best is m: in the band, sharing a correspondence with `start`, and no farther from x
+  /// than m. The walk goes to the admitted leaf nearest m first.
+  template <class InBand>
+  bool reaches(std::uint32_t start, const Vec<2>& x, std::uint32_t m, InBand in_band) {
+    const std::uint32_t goal = graph_.leaf_of[m];
+    if (goal == start) return true;
+    const Vec<2>& y = graph_.xy[m];
+    const double reach2 = dist2<2>(x, y);
+    begin(start);
+    const auto admitted = [&](std::uint32_t b) {
+      return in_band(b, leaves_[b]) && shares(b) && min_dist2<2>(x, boxes_[b]) <= reach2;
+    };
+    if (!admitted(goal)) return false;
+    while (!queue_.empty()) {
+      const std::uint32_t a = queue_.top().leaf;
+      queue_.pop();
+      for (const auto& nb : s_.adjacency.neighbours_of(a)) {
+        const std::uint32_t b = nb.leaf;
+        if (leaves_[b].stamp == visit_) continue;
+        leaves_[b].stamp = visit_;
+        if (!admitted(b)) continue;
+        if (b == goal) return true;
+        queue_.push({min_dist2<2>(y, boxes_[b]), b});
+      }
+    }
+    return false;
+  }
+
+  /// A new search from `start`: its correspondences marked, the queue holding `start` alone.
+  void begin(std::uint32_t start) {
     ++visit_;
     for (const PointId p : s_.nearest.of(start)) mine_[index(p)] = visit_;
-    const auto shares = [&](std::span<const PointId> theirs) {
-      return std::any_of(theirs.begin(), theirs.end(),
-                         [&](PointId p) { return mine_[index(p)] == visit_; });
-    };
     queue_.clear();
     queue_.push({0.0, start});
     leaves_[start].stamp = visit_;
+  }
+  /// Whether leaf b shares a correspondence with the start of the current search.
+  bool shares(std::uint32_t b) const {
+    const auto theirs = s_.nearest.of(b);
+    return std::any_of(theirs.begin(), theirs.end(),
+                       [&](PointId p) { return mine_[index(p)] == visit_; });
+  }
+
+  /// Leaves are visited nearest box first, and the search stops once no box left to visit is
+  /// nearer than the best node: none of them can hold a nearer one.
+  template <class InBand>
+  std::uint32_t flood(std::uint32_t start, const Vec<2>& x, int target, InBand in_band) {
+    begin(start);
     std::uint32_t best = MeshGraph::none;
     double best2 = std::numeric_limits<double>::infinity();
     while (!queue_.empty() && queue_.top().d2 <= best2) {
@@ -153,7 +224,7 @@ class FloodFill {
       // A leaf farther than the best node so far would never be popped: best2 only decreases.
       for (std::size_t i = 0; i < count; ++i) {
         const std::uint32_t b = gathered_[i];
-        if (!shares(s_.nearest.of(b))) continue;
+        if (!shares(b)) continue;
         const double d2 = min_dist2<2>(x, boxes_[b]);
         if (d2 > best2) continue;
         queue_.push({d2, b});
@@ -172,13 +243,14 @@ class FloodFill {
   const MeshGraph& graph_;
   std::vector<std::uint32_t> mine_;  ///< the start leaf's candidates in the current search
   std::uint32_t visit_ = 0;
-  LeafQueue queue_;                      ///< leaves to visit by box distance^2 to x
+  LeafQueue queue_;                      ///< leaves to visit by box distance^2 to x (or to m)
   std::vector<std::uint32_t> gathered_;  ///< neighbours of the leaf popped last
   std::vector<Box<2>> boxes_;
   std::vector<Bounds> bounds_;
   std::vector<LeafState> leaves_;
   std::vector<std::uint32_t> node_begin_;  ///< leaf i's nodes: nodes_[begin[i], begin[i+1])
   std::vector<std::pair<int, std::uint32_t>> nodes_;  ///< (level, node)
+  std::vector<PointGrid> grids_;  ///< per level, merged first: the nodes node_at finds
 };
 
 }  // namespace

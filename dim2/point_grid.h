@@ -51,33 +51,36 @@ class PointGrid {
   void nearest(const Vec<2>& q, std::size_t k, std::vector<Hit>& hits, Keep&& keep,
                double within2 = HUGE_VAL) const {
     hits.clear();
-    const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
-    for (int r = 0;; ++r) {
-      // Ring r: its top and bottom rows whole, between them its two end cells.
-      for (int y = std::max(0, cy - r); y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
-        if (y == cy - r || y == cy + r) {
-          for (int x = std::max(0, cx - r); x <= std::min(cells_.count(0) - 1, cx + r); ++x)
-            collect(q, cells_.index(x, y), hits, keep, within2);
-        } else {
-          if (cx - r >= 0) collect(q, cells_.index(cx - r, y), hits, keep, within2);
-          if (cx + r < cells_.count(0)) collect(q, cells_.index(cx + r, y), hits, keep, within2);
-        }
-      }
-      const double reach = unvisited_distance(q, cx, cy, r);
-      if (reach * reach > within2) break;  // no cell left holds a point that near
-      if (hits.size() >= k) {
-        std::nth_element(hits.begin(), hits.begin() + long(k - 1), hits.end());
-        hits.resize(k);
-        if (hits.back().first < reach * reach) break;
-      }
-      if (reach == HUGE_VAL) break;
-    }
+    const auto consider = [&](std::uint32_t id) {
+      const double d2 = dist2<2>(q, xy_[id]);
+      if (d2 <= within2 && keep(id)) hits.emplace_back(d2, id);
+    };
+    search_rings(q, consider, [&](double reach) {
+      if (reach * reach > within2) return true;  // no cell left holds a point that near
+      if (hits.size() < k) return false;
+      std::nth_element(hits.begin(), hits.begin() + long(k - 1), hits.end());
+      hits.resize(k);
+      return hits.back().first < reach * reach;
+    });
     if (hits.size() > k) {
       std::nth_element(hits.begin(), hits.begin() + long(k - 1), hits.end());
       hits.resize(k);
     }
     std::sort(hits.begin(), hits.end());
   }
+
+  /// The point nearest q, lowest id among ties, as (squared distance, id); (HUGE_VAL, none)
+  /// for an empty grid. Without the k-list's bookkeeping: one comparison per point.
+  Hit nearest(const Vec<2>& q) const {
+    Hit best{HUGE_VAL, none};
+    const auto consider = [&](std::uint32_t id) {
+      best = std::min(best, {dist2<2>(q, xy_[id]), id});
+    };
+    search_rings(q, consider, [&](double reach) { return best.first < reach * reach; });
+    return best;
+  }
+
+  static constexpr std::uint32_t none = UINT32_MAX;
 
  private:
   void index(std::span<const std::uint32_t> ids) {
@@ -100,15 +103,30 @@ class PointGrid {
     return {b,
             std::max(std::sqrt(extent.prod() / double(ids.size() + 1)), extent.maxCoeff() / 1024)};
   }
-  template <class Keep>
-  void collect(const Vec<2>& q, std::size_t cell, std::vector<Hit>& hits, Keep& keep,
-               double within2) const {
-    const auto consider = [&](std::uint32_t id) {
-      const double d2 = dist2<2>(q, xy_[id]);
-      if (d2 <= within2 && keep(id)) hits.emplace_back(d2, id);
+  /// Calls consider(id) for the points of square rings of cells about q's, ring 0 first, until
+  /// enough(reach) holds for the distance `reach` below which every point has been considered.
+  template <class Consider, class Enough>
+  void search_rings(const Vec<2>& q, Consider& consider, Enough&& enough) const {
+    const auto visit = [&](int x, int y) {
+      const std::size_t cell = cells_.index(x, y);
+      for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) consider(ids_[i]);
+      for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
     };
-    for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) consider(ids_[i]);
-    for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
+    const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
+    for (int r = 0;; ++r) {
+      // Ring r: its top and bottom rows whole, between them its two end cells.
+      for (int y = std::max(0, cy - r); y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
+        if (y == cy - r || y == cy + r) {
+          for (int x = std::max(0, cx - r); x <= std::min(cells_.count(0) - 1, cx + r); ++x)
+            visit(x, y);
+        } else {
+          if (cx - r >= 0) visit(cx - r, y);
+          if (cx + r < cells_.count(0)) visit(cx + r, y);
+        }
+      }
+      const double reach = unvisited_distance(q, cx, cy, r);
+      if (enough(reach) || reach == HUGE_VAL) return;
+    }
   }
   /// A lower bound of q's distance to every cell outside the (2r + 1)^2 block about (cx, cy),
   /// less a margin for the rounding of GridCells::of; HUGE_VAL once the block covers the grid.
@@ -123,7 +141,6 @@ class PointGrid {
     return reach == HUGE_VAL ? reach : std::max(0.0, reach - 1e-6 * cells_.side());
   }
 
-  static constexpr std::uint32_t none = UINT32_MAX;
   struct Added {
     std::uint32_t id, next;  ///< the point, and the one added before it to its cell
   };

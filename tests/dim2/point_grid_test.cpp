@@ -23,7 +23,8 @@ std::vector<PointGrid::Hit> brute_nearest(const std::vector<Vec<2>>& xy,
   return all;
 }
 
-/// Random and lattice points (many ties, repeated ids), queries inside and far outside.
+/// Random and lattice points (many ties, repeated ids), queries inside and far outside; the
+/// single nearest point as well as the k nearest.
 TEST(PointGrid, FindsTheSameNearestPointsAsBruteForce) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -40,6 +41,7 @@ TEST(PointGrid, FindsTheSameNearestPointsAsBruteForce) {
     std::vector<PointGrid::Hit> hits;
     for (int t = 0; t < 200; ++t) {
       const Vec<2> q = (t % 10 == 0 ? 30.0 : 1.5) * Vec<2>(u(rng), u(rng));
+      ASSERT_EQ(grid.nearest(q), brute_nearest(xy, ids, q, 1, 0).front()) << "query " << t;
       for (const std::size_t k : {1, 5, 64, 1000}) {
         const std::uint32_t skip_below = t % 3 == 0 ? 100 : 0;
         grid.nearest(q, k, hits, [&](std::uint32_t id) { return id >= skip_below; });
@@ -69,6 +71,7 @@ TEST(PointGrid, InsertedPointsAreFoundAsIfIndexedFromTheStart) {
     grid.insert(id);
     ids.push_back(id);
     const Vec<2> q = 2.0 * Vec<2>(u(rng), u(rng));
+    ASSERT_EQ(grid.nearest(q), brute_nearest(xy, ids, q, 1, 0).front()) << "after " << id;
     for (const std::size_t k : {1, 8, 64}) {
       grid.nearest(q, k, hits, [](std::uint32_t) { return true; });
       ASSERT_EQ(hits, brute_nearest(xy, ids, q, k, 0)) << "after " << id << " k " << k;
@@ -88,6 +91,8 @@ TEST(PointGrid, AllPointsOnOneLineOrOnePlace) {
   const PointGrid none(xy, std::vector<std::uint32_t>{});
   none.nearest({0, 0}, 3, hits, [](std::uint32_t) { return true; });
   EXPECT_TRUE(hits.empty());
+  EXPECT_EQ(none.nearest({0, 0}), PointGrid::Hit(HUGE_VAL, PointGrid::none));
+  EXPECT_EQ(place.nearest({0, 0}), PointGrid::Hit(9, 3));  // the lower id of a tie
 }
 
 }  // namespace
