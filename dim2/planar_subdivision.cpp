@@ -9,6 +9,7 @@
 #include <span>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "core/disjoint_sets.h"
 #include "core/radix_sort.h"
@@ -98,6 +99,23 @@ void sort_by_ends(std::vector<MeshEdge>& edges, std::size_t nodes) {
   for (std::size_t v = 0; v < nodes; ++v)
     std::sort(sorted.begin() + begin[v], sorted.begin() + begin[v + 1], by_far_end);
   edges = std::move(sorted);
+}
+
+/// The cell side for the crossing test over `edges` segments of mean length `mean` in `bounds`.
+/// A segment of length l passes about 1.27 l / h + 1 cells of side h and meets in them about
+/// (1.27 l + h) E h / area others, if spread evenly: visits fall and tests grow with h. With a
+/// visit costing about eight tests (measured), their sum is least at h = x mean where
+/// x^2 (1.27 + x) = 5 / c, for the coverage c = E mean^2 / area: about the mean edge where
+/// contours lie a leaf apart, a fifth of it where long correspondences crowd the cells.
+double crossing_cell_side(const Box<2>& bounds, std::size_t edges, double mean) {
+  const Vec<2> extent = (bounds.hi - bounds.lo).cwiseMax(0.0);
+  const double coverage = double(edges) * mean * mean / extent.prod();
+  if (!(coverage > 0) || !std::isfinite(coverage)) return mean;
+  const double r = 5 / coverage;
+  // Newton's steps from above the root of the increasing, convex x^3 + 1.27 x^2 - r.
+  double x = std::max(1.0, std::cbrt(r));
+  for (int step = 0; step < 8; ++step) x -= (x * x * (x + 1.27) - r) / (x * (3 * x + 2.54));
+  return std::clamp(x, 1.0 / 16, 1.0) * mean;
 }
 
 /// The repair loop over a graph whose edges are alive or dead, with half-edges 2e (a to b) and
@@ -191,9 +209,6 @@ class Subdivision {
     if (b.lo.x() > b.hi.x()) b = {Vec<2>::Zero(), Vec<2>::Ones()};
     return b;
   }
-  EdgeGrid grid_of_nodes(std::size_t expected, double typical) const {
-    return EdgeGrid(bounds_of_used_nodes(), typical, expected);
-  }
 
   /// Keeps each edge, strongest kind and then shortest first, unless it conflicts with one kept.
   void drop_crossings() {
@@ -201,8 +216,6 @@ class Subdivision {
     std::vector<std::uint32_t> order(edges_.size());
     std::iota(order.begin(), order.end(), 0u);
     std::vector<std::uint64_t> key(edges_.size());
-    // Grid cells as long as the mean edge: long correspondences cross few cells, and the many
-    // short contour edges share one.
     double mean = 0;
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
       const double l2 = length2(edges_[e]);
@@ -213,7 +226,8 @@ class Subdivision {
     stable_sort_by(order, key);
     for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = std::uint64_t(edges_[e].kind);
     stable_sort_by(order, key);
-    const EdgeGrid grid = grid_of_nodes(edges_.size(), mean);
+    const Box<2> bounds = bounds_of_used_nodes();
+    const EdgeGrid grid(bounds, crossing_cell_side(bounds, edges_.size(), mean), edges_.size());
     // The segments in priority order and the cells each passes through. Every cell gets a slot
     // for each segment through it, and only kept ones fill them, in priority order: an edge is
     // checked against the kept edges before it, read from contiguous slots.
@@ -233,6 +247,9 @@ class Subdivision {
     std::partial_sum(slot_begin.begin(), slot_begin.end(), slot_begin.begin());
     std::vector<std::uint32_t> slot_end(slot_begin.begin(), slot_begin.end() - 1);
     const auto slots = std::make_unique_for_overwrite<Segment[]>(cells.size());
+    // A segment through several cells meets a kept one in each it shares: tested once.
+    const auto slot_rank = std::make_unique_for_overwrite<std::uint32_t[]>(cells.size());
+    std::vector<std::uint32_t> tested(order.size(), none);
     alive_.assign(edges_.size(), 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
       const Segment& s = segments[rank];
@@ -241,15 +258,20 @@ class Subdivision {
       bool clash = false;
       for (std::size_t k = 0; k < through.size() && !clash; ++k) {
         const std::uint32_t cell = through[k];
-        for (std::uint32_t i = slot_begin[cell]; i < slot_end[cell] && !clash; ++i)
+        for (std::uint32_t i = slot_begin[cell]; i < slot_end[cell] && !clash; ++i) {
+          if (through.size() > 1 && std::exchange(tested[slot_rank[i]], rank) == rank) continue;
           clash = s.conflicts(slots[i]);
+        }
       }
       if (clash) {
         ++repairs_.crossing;
         continue;
       }
       alive_[order[rank]] = 1;
-      for (const std::uint32_t cell : through) slots[slot_end[cell]++] = s;
+      for (const std::uint32_t cell : through) {
+        slot_rank[slot_end[cell]] = rank;
+        slots[slot_end[cell]++] = s;
+      }
     }
   }
 
