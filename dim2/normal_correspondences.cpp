@@ -54,8 +54,9 @@ class LeafQueue {
   std::vector<Entry> heap_;  ///< the entries, then the sentinel
 };
 
-/// The flood fill of thesis Fig. 3.9, with a visit stamp per leaf so no search clears anything.
-/// What a search reads of each leaf (box, bounds, nodes) sits in flat arrays in Morton order.
+/// The flood fill of thesis Fig. 3.9, its answer found first by a walk toward the nearest node
+/// of the level, with a visit stamp per leaf so no search clears anything. What a search reads
+/// of each leaf (box, bounds, nodes) sits in flat arrays in Morton order.
 class FloodFill {
  public:
   FloodFill(const ContourSetting& s, const MeshGraph& graph)
