@@ -33,6 +33,8 @@ class LeafAdjacency {
       Contact contact;
     };
     std::vector<Pair> pairs;
+    // A uniform grid's count, (3^D - 1) / 2 per leaf; graded trees have about as many.
+    pairs.reserve(leaves_.size() * (D == 2 ? 4 : 13));
     for_each_touching_pair<D>(tree, [&](NodeId a, NodeId b) {
       const std::uint32_t da = dense_[index(a)], db = dense_[index(b)];
       pairs.push_back({da, db, contact(tree, a, b)});
@@ -40,16 +42,19 @@ class LeafAdjacency {
       ++begin_[db + 1];
     });
     std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
-    list_.resize(begin_.back());
+    std::vector<Neighbour> unordered(begin_.back());
     std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
     for (const Pair& p : pairs) {
-      list_[fill[p.a]++] = {p.b, p.contact};
-      list_[fill[p.b]++] = {p.a, p.contact};
+      unordered[fill[p.a]++] = {p.b, p.contact};
+      unordered[fill[p.b]++] = {p.a, p.contact};
     }
-    // In Morton order, as the walk of neighbours() lists them.
+    // In Morton order, as the walk of neighbours() lists them: read back by neighbour, in
+    // increasing order, each list fills in that order (a counting sort, not a sort per list).
+    list_.resize(begin_.back());
+    std::copy(begin_.begin(), begin_.end() - 1, fill.begin());
     for (std::uint32_t i = 0; i < leaves_.size(); ++i)
-      std::sort(list_.begin() + begin_[i], list_.begin() + begin_[i + 1],
-                [](const Neighbour& x, const Neighbour& y) { return x.leaf < y.leaf; });
+      for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
+        list_[fill[unordered[k].leaf]++] = {i, unordered[k].contact};
   }
 
   /// Only the neighbours of `kind`, and only of the leaves `wanted` says (every leaf if null;

@@ -116,49 +116,63 @@ void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out)
   }
 }
 
+/// The children of a node that lie on one side of its centre along each axis: bit k of
+/// lower_half(i) is set when child k's box is the lower half along axis i.
+template <int D>
+constexpr std::uint32_t lower_half(int axis) {
+  std::uint32_t mask = 0;
+  for (int k = 0; k < Dim<D>::children; ++k)
+    if (((k >> axis) & 1) == 0) mask |= 1u << k;
+  return mask;
+}
+
 /// Calls fn(a, b) once for every unordered pair of distinct leaves whose closed boxes meet, in
-/// time linear in the pairs: within each node its children's pairs, across two touching nodes
-/// the children of the larger that touch the other (every 2^D children meet at their centre).
+/// time linear in the pairs: within each node its children's pairs (every 2^D children meet at
+/// their centre), then of two touching nodes the children of the larger that touch the other,
+/// until both are leaves. Each leaf pair descends from one pair of siblings, by one path.
 template <int D, class Fn>
 void for_each_touching_pair(const Tree<D>& tree, Fn&& fn) {
-  struct Walk {
-    const Tree<D>& tree;
-    Fn& fn;
-    bool touch(NodeId a, NodeId b) const {
-      const Node<D>& na = tree.node(a);
-      const Node<D>& nb = tree.node(b);
-      const std::uint64_t sa = Tree<D>::cells(na.level), sb = Tree<D>::cells(nb.level);
-      bool meets = true;
-      for (int i = 0; i < D; ++i) {
-        meets &= std::uint64_t{na.anchor[i]} <= nb.anchor[i] + sb &&
-                 std::uint64_t{nb.anchor[i]} <= na.anchor[i] + sa;
-      }
-      return meets;
-    }
-    void within(NodeId n) {
-      if (tree.is_leaf(n)) return;
-      for (int k = 0; k < Dim<D>::children; ++k) within(tree.child(n, k));
-      for (int k = 0; k < Dim<D>::children; ++k)
-        for (int l = k + 1; l < Dim<D>::children; ++l) across(tree.child(n, k), tree.child(n, l));
-    }
-    /// @pre a and b touch and neither holds the other
-    void across(NodeId a, NodeId b) {
-      const Node<D>& na = tree.node(a);
-      const Node<D>& nb = tree.node(b);
-      if (na.is_leaf() && nb.is_leaf()) {
-        fn(a, b);
-        return;
-      }
-      if (!na.is_leaf() && (nb.is_leaf() || na.level <= nb.level)) {
-        for (int k = 0; k < Dim<D>::children; ++k)
-          if (const NodeId c = tree.child(a, k); touch(c, b)) across(c, b);
-      } else {
-        for (int k = 0; k < Dim<D>::children; ++k)
-          if (const NodeId c = tree.child(b, k); touch(a, c)) across(a, c);
-      }
-    }
+  constexpr int children = Dim<D>::children;
+  constexpr std::uint32_t all = (1u << children) - 1;
+  // Depth first: each split adds at most 2^D - 1 pairs, and a path splits at most twice per
+  // level (once each side).
+  struct Pair {
+    NodeId a, b;
   };
-  Walk{tree, fn}.within(Tree<D>::root());
+  Pair stack[children * (children - 1) / 2 + 2 * Tree<D>::max_depth * (children - 1)];
+  for (std::uint32_t n = 0; n < tree.size(); ++n) {
+    if (tree.is_leaf(NodeId{n})) continue;
+    int top = 0;
+    for (int k = children - 1; k >= 0; --k)
+      for (int l = children - 1; l > k; --l)
+        stack[top++] = {tree.child(NodeId{n}, k), tree.child(NodeId{n}, l)};
+    while (top > 0) {
+      const Pair p = stack[--top];
+      const Node<D>& na = tree.node(p.a);
+      const Node<D>& nb = tree.node(p.b);
+      if (na.is_leaf() && nb.is_leaf()) {
+        fn(p.a, p.b);
+        continue;
+      }
+      const bool split_a = !na.is_leaf() && (nb.is_leaf() || na.level <= nb.level);
+      const Node<D>& big = split_a ? na : nb;
+      const Node<D>& other = split_a ? nb : na;
+      const NodeId stays = split_a ? p.b : p.a;
+      // A half of the larger box meets the other box where the other reaches its centre plane.
+      const std::uint64_t half = Tree<D>::cells(big.level + 1);
+      const std::uint64_t other_side = Tree<D>::cells(other.level);
+      std::uint32_t touching = all;
+      for (int i = 0; i < D; ++i) {
+        const std::uint64_t centre = std::uint64_t{big.anchor[i]} + half;
+        const std::uint64_t lo = other.anchor[i], hi = lo + other_side;
+        const std::uint32_t lower = lo <= centre ? lower_half<D>(i) : 0;
+        const std::uint32_t upper = hi >= centre ? all & ~lower_half<D>(i) : 0;
+        touching &= lower | upper;
+      }
+      for (int k = children - 1; k >= 0; --k)
+        if ((touching >> k) & 1) stack[top++] = {NodeId{big.first_child + std::uint32_t(k)}, stays};
+    }
+  }
 }
 
 /// Appends to `out` the leaves meeting `leaf` of the wanted kind: all (face or corner), face only,
