@@ -287,49 +287,87 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<c
   // Any one candidate's farthest-corner distance bounds a sub-box's from above, so the child's
   // seed (its loose bound's minimiser) gives every sub-box an upper bound; sub-boxes are
   // computed exactly from the largest upper bound down, and once the largest exact value so far
-  // reaches the next upper bound, no remaining sub-box can raise the maximum.
+  // reaches the next upper bound, no remaining sub-box can raise the maximum. Whatever the order,
+  // the result is the largest exact value: the order only decides how soon the search stops.
+  assert(n >= 2);
   const int boxes = D == 2 ? n * n : n * n * n;
+  const auto exact = [&](const std::array<int, D>& j) {
+    if constexpr (D == 2)
+      return (term(0, j[0]) + term(1, j[1])).minCoeff();
+    else
+      return (term(0, j[0]) + term(1, j[1]) + term(2, j[2])).minCoeff();
+  };
   std::array<double, Dim<D>::children> dmax2;
   std::array<std::array<double, max_subsamples>, D> seed;
   for (int c = 0; c < Dim<D>::children; ++c) {
-    std::array<int, D> offset;
+    // Per axis, the seed's terms on the child's side, and the parts of its two largest.
+    std::array<int, D> offset, first, second;
     for (int i = 0; i < D; ++i) {
       offset[i] = (c >> i & 1) * n;
       const double* e = &grid_edges_[std::size_t(i) * (m + 1) + offset[i]];
-      for (int j = 0; j < n; ++j)
+      first[i] = 0;
+      second[i] = -1;
+      for (int j = 0; j < n; ++j) {
         seed[i][j] = axis_max_dist2(points_[seeds_[c]][i], e[j], e[j + 1]);
-    }
-    int box = 0;
-    for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2) {
-      for (int j1 = 0; j1 < n; ++j1) {
-        for (int j0 = 0; j0 < n; ++j0, ++box) {
-          // Summed in axis order, as the exact pass sums the seed's own row.
-          double upper = seed[0][j0] + seed[1][j1];
-          if constexpr (D == 3) upper += seed[2][j2];
-          best_[box] = upper;
+        if (j == 0) continue;
+        if (seed[i][j] > seed[i][first[i]]) {
+          second[i] = first[i];
+          first[i] = j;
+        } else if (second[i] < 0 || seed[i][j] > seed[i][second[i]]) {
+          second[i] = j;
         }
       }
     }
-    // The largest upper bound left, by a scan each time: one or two sub-boxes are usually
-    // computed, far fewer steps than sorting them all.
-    double largest = 0;
-    for (;;) {
-      int top = 0;
-      double top_bound = best_[0];
-      for (int b = 1; b < boxes; ++b) {  // branch-free: the running maximum is unpredictable
-        const bool higher = best_[b] > top_bound;
-        top = higher ? b : top;
-        top_bound = higher ? best_[b] : top_bound;
+    // Summed in axis order, as the exact pass sums the seed's own row.
+    const auto upper = [&](const std::array<int, D>& j) {
+      double u = seed[0][j[0]] + seed[1][j[1]];
+      if constexpr (D == 3) u += seed[2][j[2]];
+      return u;
+    };
+    const auto at = [&](const std::array<int, D>& j) {
+      std::array<int, D> g;
+      for (int i = 0; i < D; ++i) g[i] = offset[i] + j[i];
+      return g;
+    };
+    // The sub-box of every axis's largest term has the largest upper bound (rounding is
+    // monotonic), and the next largest is that box moved to one axis's second largest term:
+    // usually the first exact value already reaches it.
+    double largest = exact(at(first));
+    double next = 0;
+    for (int i = 0; i < D; ++i) {
+      std::array<int, D> j = first;
+      j[i] = second[i];
+      next = std::max(next, upper(j));
+    }
+    if (next > largest) {
+      int box = 0;
+      std::array<int, D> j{};
+      for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2) {
+        for (j[1] = 0; j[1] < n; ++j[1]) {
+          for (j[0] = 0; j[0] < n; ++j[0], ++box) {
+            if constexpr (D == 3) j[2] = j2;
+            best_[box] = j == first ? -std::numeric_limits<double>::infinity() : upper(j);
+          }
+        }
       }
-      if (!(top_bound > largest)) break;
-      best_[top] = -std::numeric_limits<double>::infinity();
-      const int j0 = offset[0] + top % n, j1 = offset[1] + top / n % n;
-      double exact;
-      if constexpr (D == 2)
-        exact = (term(0, j0) + term(1, j1)).minCoeff();
-      else
-        exact = (term(0, j0) + term(1, j1) + term(2, offset[2] + top / (n * n))).minCoeff();
-      largest = std::max(largest, exact);
+      // The largest upper bound left, by a scan each time: one or two more sub-boxes are
+      // usually computed, far fewer steps than sorting them all.
+      for (;;) {
+        int top = 0;
+        double top_bound = best_[0];
+        for (int b = 1; b < boxes; ++b) {  // branch-free: the running maximum is unpredictable
+          const bool higher = best_[b] > top_bound;
+          top = higher ? b : top;
+          top_bound = higher ? best_[b] : top_bound;
+        }
+        if (!(top_bound > largest)) break;
+        best_[top] = -std::numeric_limits<double>::infinity();
+        std::array<int, D> t;
+        t[0] = top % n;
+        t[1] = top / n % n;
+        if constexpr (D == 3) t[2] = top / (n * n);
+        largest = std::max(largest, exact(at(t)));
+      }
     }
     dmax2[c] = largest;
   }
