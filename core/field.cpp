@@ -47,8 +47,8 @@ void Field<D>::finish() {
 template <int D>
 void Field<D>::reserve(std::size_t nodes, std::size_t candidates) {
   tree_.reserve(nodes);
-  nodes_.reserve(nodes);
-  pool_.reserve(candidates);
+  reserve_what_fits(nodes_, nodes);
+  reserve_what_fits(pool_, candidates);
 }
 
 template <int D>

@@ -7,6 +7,7 @@
 /// took 4.3 times as long to build.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -54,5 +55,18 @@ struct HugePageAllocator {
 /// The vector type of the field's bulk storage.
 template <class T>
 using BulkVector = std::vector<T, HugePageAllocator<T>>;
+
+/// Reserves room for up to n elements, less where the kernel refuses the address space (strict
+/// overcommit, a small machine): a reserve is only there to spare the copies of growth.
+template <class T>
+void reserve_what_fits(BulkVector<T>& v, std::size_t n) {
+  for (n = std::min(n, v.max_size()); n > v.capacity(); n /= 2) {
+    try {
+      v.reserve(n);
+      return;
+    } catch (const std::bad_alloc&) {
+    }
+  }
+}
 
 }  // namespace cdf

@@ -128,9 +128,12 @@ Field<D> refine_root_down(const PointSet<D>& points, const Cube<D>& root,
   Tree<D> tree(root.lo, root.side);
   validate(options, root.side, Tree<D>::max_depth);
   Field<D> field(points, std::move(tree), options.subsamples, options.narrow);
-  // Measured fields have 30 to 200 leaves per point; the reserve is address space only.
+  // Measured fields have 30 to 200 leaves per point, and up to 2,900 candidates per point in
+  // 3D. The reserve is address space only: its pages are touched as they fill, where a growing
+  // pool would copy itself into fresh pages the kernel must zero (a fifth of a 3D build).
   const std::size_t leaves = std::min(options.max_leaves, points.size() * 16 * Dim<D>::children);
-  field.reserve(leaves + leaves / (Dim<D>::children - 1) + 1, 4 * leaves);
+  field.reserve(leaves + leaves / (Dim<D>::children - 1) + 1,
+                std::min(options.max_candidates, 32 * leaves));
   std::vector<PointId> all(points.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = PointId(i);
   detail::RootDown<D, Predicate>(field, options, split).run(all);

@@ -37,7 +37,7 @@ class Tree {
   std::size_t size() const { return nodes_.size(); }
   /// Memory of the nodes, every node counted.
   std::size_t bytes() const { return nodes_.size() * sizeof(Node<D>); }
-  void reserve(std::size_t nodes) { nodes_.reserve(nodes); }
+  void reserve(std::size_t nodes) { reserve_what_fits(nodes_, nodes); }
   std::size_t leaf_count() const { return leaf_count_; }
   const Node<D>& node(NodeId n) const { return nodes_[index(n)]; }
   bool is_leaf(NodeId n) const { return node(n).is_leaf(); }
