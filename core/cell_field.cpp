@@ -319,9 +319,9 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<c
       }
     }
     // Summed in axis order, as the exact pass sums the seed's own row.
-    const auto upper = [&](const std::array<int, D>& j) {
-      double u = seed[0][j[0]] + seed[1][j[1]];
-      if constexpr (D == 3) u += seed[2][j[2]];
+    const auto upper = [&](int j0, int j1, int j2) {
+      double u = seed[0][j0] + seed[1][j1];
+      if constexpr (D == 3) u += seed[2][j2];
       return u;
     };
     const auto at = [&](const std::array<int, D>& j) {
@@ -337,19 +337,17 @@ std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<c
     for (int i = 0; i < D; ++i) {
       std::array<int, D> j = first;
       j[i] = second[i];
-      next = std::max(next, upper(j));
+      next = std::max(next, upper(j[0], j[1], j[D - 1]));
     }
     if (next > largest) {
+      // Sub-box (j0, j1[, j2]) is best_[j0 + n * (j1 + n * j2)]; the first one is done.
       int box = 0;
-      std::array<int, D> j{};
-      for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2) {
-        for (j[1] = 0; j[1] < n; ++j[1]) {
-          for (j[0] = 0; j[0] < n; ++j[0], ++box) {
-            if constexpr (D == 3) j[2] = j2;
-            best_[box] = j == first ? -std::numeric_limits<double>::infinity() : upper(j);
-          }
-        }
-      }
+      for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
+        for (int j1 = 0; j1 < n; ++j1)
+          for (int j0 = 0; j0 < n; ++j0, ++box) best_[box] = upper(j0, j1, j2);
+      int done = first[0] + n * first[1];
+      if constexpr (D == 3) done += n * n * first[2];
+      best_[done] = -std::numeric_limits<double>::infinity();
       // The largest upper bound left, by a scan each time: one or two more sub-boxes are
       // usually computed, far fewer steps than sorting them all.
       for (;;) {
