@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "dim2/edge_grid.h"
-#include "dim2/planar_subdivision.h"
+#include "dim2/segment_conflict.h"
 
 namespace cdf {
 namespace {

@@ -4,7 +4,6 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
-#include <memory>
 #include <numeric>
 #include <span>
 #include <tuple>
@@ -15,53 +14,13 @@
 #include "core/radix_sort.h"
 #include "core/robust_predicates.h"
 #include "dim2/box_grid.h"
+#include "dim2/crossing_free.h"
 #include "dim2/edge_grid.h"
 #include "dim2/point_grid.h"
+#include "dim2/segment_conflict.h"
 
 namespace cdf {
 namespace {
-
-bool within_box(const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
-}
-
-int sign(double v) {
-  return (v > 0) - (v < 0);
-}
-
-/// Same direction from v, for p and q collinear with v: compared coordinate by coordinate.
-bool same_direction(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
-  return sign(p.x() - v.x()) == sign(q.x() - v.x()) && sign(p.y() - v.y()) == sign(q.y() - v.y());
-}
-
-/// Disjoint boxes decide most pairs without a predicate.
-bool boxes_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
-  return std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
-         std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
-         std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
-         std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
-}
-
-/// Segments v-p and v-q, distinct but sharing the end v, overlap when collinear and pointing
-/// the same way. The sign test comes first: on pixel-grid input many such triples are collinear,
-/// and the exact turn of a collinear triple takes the slow exact stage.
-bool overlap_from_shared_end(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
-  return same_direction(v, p, q) && orient(v, p, q) == 0;
-}
-
-/// Segments a-b and c-d with four distinct ends meet anywhere.
-bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c,
-                                 const Vec<2>& d) {
-  // Both ends of one segment strictly on one side of the other: apart, after two predicates.
-  const int o1 = orient(a, b, c), o2 = orient(a, b, d);
-  if (o1 == o2 && o1 != 0) return false;
-  const int o3 = orient(c, d, a), o4 = orient(c, d, b);
-  if (o3 == o4 && o3 != 0) return false;
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
-         (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
-}
 
 constexpr std::uint32_t none = UINT32_MAX;
 constexpr int max_stalled_joining_passes = 16;
@@ -69,20 +28,6 @@ constexpr std::size_t max_bridge_tries = 64;
 /// Below this sine of a corner's angle, the corner is a sliver: far below any angle the meshing
 /// makes (its smallest are around 1e-3), far above what rounding leaves of collinear nodes.
 constexpr double sliver_sine = 1e-9;
-
-/// An edge with its ends' coordinates, for the conflict tests of the planar repair. Nodes at
-/// equal coordinates are merged before, so ends are the same point exactly when the same node.
-struct Segment {
-  Vec<2> a, b;
-  std::uint32_t u, v;
-
-  bool conflicts(const Segment& t) const {
-    if (!boxes_meet(a, b, t.a, t.b)) return false;
-    if (u == t.u || u == t.v) return overlap_from_shared_end(a, b, u == t.u ? t.b : t.a);
-    if (v == t.u || v == t.v) return overlap_from_shared_end(b, a, v == t.u ? t.b : t.a);
-    return conflict_without_shared_end(a, b, t.a, t.b);
-  }
-};
 
 /// Orders edges by (a, b, kind): bucketed by a in one counting pass, each node's few edges then
 /// sorted by (b, kind); a general sort of all edges was the subdivision's largest cost.
@@ -99,23 +44,6 @@ void sort_by_ends(std::vector<MeshEdge>& edges, std::size_t nodes) {
   for (std::size_t v = 0; v < nodes; ++v)
     std::sort(sorted.begin() + begin[v], sorted.begin() + begin[v + 1], by_far_end);
   edges = std::move(sorted);
-}
-
-/// The cell side for the crossing test over `edges` segments of mean length `mean` in `bounds`.
-/// A segment of length l passes about 1.27 l / h + 1 cells of side h and meets in them about
-/// (1.27 l + h) E h / area others, if spread evenly: visits fall and tests grow with h. With a
-/// visit costing about eight tests (measured), their sum is least at h = x mean where
-/// x^2 (1.27 + x) = 5 / c, for the coverage c = E mean^2 / area: about the mean edge where
-/// contours lie a leaf apart, a fifth of it where long correspondences crowd the cells.
-double crossing_cell_side(const Box<2>& bounds, std::size_t edges, double mean) {
-  const Vec<2> extent = (bounds.hi - bounds.lo).cwiseMax(0.0);
-  const double coverage = double(edges) * mean * mean / extent.prod();
-  if (!(coverage > 0) || !std::isfinite(coverage)) return mean;
-  const double r = 5 / coverage;
-  // Newton's steps from above the root of the increasing, convex x^3 + 1.27 x^2 - r.
-  double x = std::max(1.0, std::cbrt(r));
-  for (int step = 0; step < 8; ++step) x -= (x * x * (x + 1.27) - r) / (x * (3 * x + 2.54));
-  return std::clamp(x, 1.0 / 16, 1.0) * mean;
 }
 
 /// The repair loop over a graph whose edges are alive or dead, with half-edges 2e (a to b) and
@@ -216,61 +144,21 @@ class Subdivision {
     std::vector<std::uint32_t> order(edges_.size());
     std::iota(order.begin(), order.end(), 0u);
     std::vector<std::uint64_t> key(edges_.size());
-    double mean = 0;
-    for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-      const double l2 = length2(edges_[e]);
-      key[e] = order_key(l2);
-      mean += std::sqrt(l2);
-    }
-    if (!edges_.empty()) mean /= double(edges_.size());
+    for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = order_key(length2(edges_[e]));
     stable_sort_by(order, key);
     for (std::uint32_t e = 0; e < edges_.size(); ++e) key[e] = std::uint64_t(edges_[e].kind);
     stable_sort_by(order, key);
-    const Box<2> bounds = bounds_of_used_nodes();
-    const EdgeGrid grid(bounds, crossing_cell_side(bounds, edges_.size(), mean), edges_.size());
-    // The segments in priority order and the cells each passes through. Every cell gets a slot
-    // for each segment through it, and only kept ones fill them, in priority order: an edge is
-    // checked against the kept edges before it, read from contiguous slots.
-    // Filled before read: default-initialised, not zeroed (megabytes for large meshes).
-    const auto segments = std::make_unique_for_overwrite<Segment[]>(order.size());
-    std::vector<std::uint32_t> cell_begin(order.size() + 1, 0), cells;
-    std::vector<std::uint32_t> slot_begin(grid.cell_count() + 1, 0);
-    for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
-      const MeshEdge& e = edges_[order[rank]];
-      segments[rank] = {xy_[e.a], xy_[e.b], e.a, e.b};
-      grid.for_each_cell(xy_[e.a], xy_[e.b], [&](std::size_t cell) {
-        cells.push_back(static_cast<std::uint32_t>(cell));
-        ++slot_begin[cell + 1];
-      });
-      cell_begin[rank + 1] = static_cast<std::uint32_t>(cells.size());
-    }
-    std::partial_sum(slot_begin.begin(), slot_begin.end(), slot_begin.begin());
-    std::vector<std::uint32_t> slot_end(slot_begin.begin(), slot_begin.end() - 1);
-    const auto slots = std::make_unique_for_overwrite<Segment[]>(cells.size());
-    // A segment through several cells meets a kept one in each it shares: tested once.
-    const auto slot_rank = std::make_unique_for_overwrite<std::uint32_t[]>(cells.size());
-    std::vector<std::uint32_t> tested(order.size(), none);
+    std::vector<Segment> by_priority;
+    by_priority.reserve(order.size());
+    for (const std::uint32_t e : order)
+      by_priority.push_back({xy_[edges_[e].a], xy_[edges_[e].b], edges_[e].a, edges_[e].b});
+    const std::vector<char> kept = keep_crossing_free(by_priority);
     alive_.assign(edges_.size(), 0);
     for (std::uint32_t rank = 0; rank < order.size(); ++rank) {
-      const Segment& s = segments[rank];
-      const std::span<const std::uint32_t> through(cells.data() + cell_begin[rank],
-                                                   cell_begin[rank + 1] - cell_begin[rank]);
-      bool clash = false;
-      for (std::size_t k = 0; k < through.size() && !clash; ++k) {
-        const std::uint32_t cell = through[k];
-        for (std::uint32_t i = slot_begin[cell]; i < slot_end[cell] && !clash; ++i) {
-          if (through.size() > 1 && std::exchange(tested[slot_rank[i]], rank) == rank) continue;
-          clash = s.conflicts(slots[i]);
-        }
-      }
-      if (clash) {
+      if (kept[rank]) {
+        alive_[order[rank]] = 1;
+      } else {
         ++repairs_.crossing;
-        continue;
-      }
-      alive_[order[rank]] = 1;
-      for (const std::uint32_t cell : through) {
-        slot_rank[slot_end[cell]] = rank;
-        slots[slot_end[cell]++] = s;
       }
     }
   }
@@ -899,15 +787,6 @@ class Subdivision {
 };
 
 }  // namespace
-
-bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
-  if (!boxes_meet(a, b, c, d)) return false;
-  const bool ac = a == c, ad = a == d, bc = b == c, bd = b == d;
-  if ((ac && bd) || (ad && bc)) return true;
-  if (ac || ad) return overlap_from_shared_end(a, b, ac ? d : c);
-  if (bc || bd) return overlap_from_shared_end(b, a, bc ? d : c);
-  return conflict_without_shared_end(a, b, c, d);
-}
 
 int winding(const Vec<2>& a, const Vec<2>& b, const Vec<2>& q) {
   if (a.y() <= q.y() && q.y() < b.y() && orient(a, b, q) > 0) return 1;

@@ -58,8 +58,4 @@ double ring_area(const std::vector<Vec<2>>& xy, std::span<const std::uint32_t> r
 /// its right, else 0. Summed over a closed curve that q is not on, the winding number.
 int winding(const Vec<2>& a, const Vec<2>& b, const Vec<2>& q);
 
-/// Whether two segments meet other than at a shared end: a proper crossing, an end on the other's
-/// interior, or a collinear overlap. Exact.
-bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d);
-
 }  // namespace cdf

@@ -186,6 +186,18 @@ TEST(SurfaceMesh, InteriorMaximumOfACircleIsAtItsCentre) {
   EXPECT_GT(found, 0u);
 }
 
+TEST(SurfaceMesh, AFarLevelOverASmallSurfaceIsMeshedAsFans) {
+  // Every outer node corresponds to one of few surface nodes: long fans that crowd the crossing
+  // test's grid, which the sweep decides instead.
+  SurfaceJob job;
+  job.levels = {0, 10};
+  job.min_leaf = 0.05;
+  const SurfaceMesh r = mesh_surface({circle_points(Vec<2>(0, 0), 1, 60), {}}, job);
+  expect_sound(r, job.min_leaf);
+  EXPECT_EQ(r.mesh.repairs.crossing, 0u);
+  EXPECT_GT(classify_correspondences(r.mesh).fan, 600u);
+}
+
 TEST(SurfaceMesh, SegmentsDefineTheSurfaceEdges) {
   // The airfoil from segments: its surface edges join surface nodes a few leaves apart.
   const SurfaceCase c = surface_case("naca0012");

@@ -8,7 +8,7 @@
 #include "algorithms/cases.h"
 #include "core/errors.h"
 #include "dim2/generators.h"
-#include "dim2/planar_subdivision.h"
+#include "dim2/segment_conflict.h"
 #include "tests/dim2/delaunay_oracle.h"
 
 namespace cdf {
@@ -121,13 +121,14 @@ void expect_holes_kept(const VoronoiInput& input, const VoronoiMesh& mesh, doubl
                                    std::array{std::min(s[0], s[1]), std::max(s[0], s[1])}))
         << s[0] << "-" << s[1];
   // No edge crosses a boundary segment (they may share an end).
-  for (const auto& e : mesh.edges)
+  for (const auto& e : mesh.edges) {
     for (const auto& s : input.segments) {
       if (std::min(s[0], s[1]) == e[0] && std::max(s[0], s[1]) == e[1]) continue;
       EXPECT_FALSE(segments_conflict(input.sites[e[0]], input.sites[e[1]], input.sites[s[0]],
                                      input.sites[s[1]]))
           << e[0] << "-" << e[1] << " crosses " << s[0] << "-" << s[1];
     }
+  }
   double area = 0;
   for (const auto& t : mesh.triangles) {
     const Vec<2>&a = input.sites[t[0]], &b = input.sites[t[1]], &c = input.sites[t[2]];

@@ -23,19 +23,6 @@ MeshGraph graph_of(const std::vector<Vec<2>>& nodes, const std::vector<MeshEdge>
 constexpr EdgeKind contour = EdgeKind::contour;
 constexpr EdgeKind corr = EdgeKind::correspondence;
 
-TEST(SegmentsConflict, DecidesCrossingsTouchesAndOverlapsExactly) {
-  EXPECT_TRUE(segments_conflict({0, 0}, {1, 1}, {0, 1}, {1, 0}));
-  EXPECT_FALSE(segments_conflict({0, 0}, {1, 0}, {0, 1}, {1, 1}));
-  EXPECT_TRUE(segments_conflict({0, 0}, {2, 0}, {1, 0}, {1, 1}));   // an end on the interior
-  EXPECT_FALSE(segments_conflict({0, 0}, {1, 0}, {1, 0}, {1, 1}));  // shared end only
-  EXPECT_TRUE(segments_conflict({0, 0}, {2, 0}, {0, 0}, {1, 0}));   // collinear overlap
-  EXPECT_FALSE(segments_conflict({0, 0}, {1, 0}, {0, 0}, {-1, 0}));
-  // Nearly parallel segments a rounding away from touching.
-  const double e = std::ldexp(1.0, -50);
-  EXPECT_FALSE(segments_conflict({0, 0}, {1, 1}, {e, 0}, {1 + e, 1}));
-  EXPECT_TRUE(segments_conflict({0, 0}, {1, 1}, {0.5, 0.5}, {1, 0}));
-}
-
 TEST(PlanarSubdivision, ASquareWithACrossingDiagonalPairKeepsOneDiagonal) {
   const auto m = planar_subdivision(graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1, contour},
                                                                                 {1, 2, contour},

@@ -1,0 +1,74 @@
+/// @file
+/// When two segments of a planar graph conflict: they meet anywhere but at an end they share,
+/// or overlap from it. Exact, from orientation predicates on the ends.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+#include "core/robust_predicates.h"
+#include "core/types.h"
+
+namespace cdf {
+
+inline bool within_box(const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
+  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+}
+
+/// Disjoint boxes decide most pairs without a predicate.
+inline bool boxes_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
+  return std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
+         std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
+         std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
+         std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
+}
+
+/// Segments v-p and v-q, distinct but sharing the end v, overlap when collinear and pointing
+/// the same way. The sign test comes first: on pixel-grid input many such triples are collinear,
+/// and the exact turn of a collinear triple takes the slow exact stage.
+inline bool overlap_from_shared_end(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
+  const auto sign = [](double x) { return (x > 0) - (x < 0); };
+  return sign(p.x() - v.x()) == sign(q.x() - v.x()) && sign(p.y() - v.y()) == sign(q.y() - v.y()) &&
+         orient(v, p, q) == 0;
+}
+
+/// Segments a-b and c-d with four distinct ends meet anywhere.
+inline bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c,
+                                        const Vec<2>& d) {
+  // Both ends of one segment strictly on one side of the other: apart, after two predicates.
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d);
+  if (o1 == o2 && o1 != 0) return false;
+  const int o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (o3 == o4 && o3 != 0) return false;
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && within_box(c, a, b)) || (o2 == 0 && within_box(d, a, b)) ||
+         (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
+}
+
+/// An edge with its ends' coordinates and nodes. Ends are the same point exactly when they are
+/// the same node (the planar repair merges nodes at equal coordinates first).
+struct Segment {
+  Vec<2> a, b;
+  std::uint32_t u, v;
+
+  bool conflicts(const Segment& t) const {
+    if (!boxes_meet(a, b, t.a, t.b)) return false;
+    if (u == t.u || u == t.v) return overlap_from_shared_end(a, b, u == t.u ? t.b : t.a);
+    if (v == t.u || v == t.v) return overlap_from_shared_end(b, a, v == t.u ? t.b : t.a);
+    return conflict_without_shared_end(a, b, t.a, t.b);
+  }
+};
+
+/// Whether two segments meet other than at a shared end: a proper crossing, an end on the other's
+/// interior, or a collinear overlap. Exact.
+inline bool segments_conflict(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
+  if (!boxes_meet(a, b, c, d)) return false;
+  const bool ac = a == c, ad = a == d, bc = b == c, bd = b == d;
+  if ((ac && bd) || (ad && bc)) return true;
+  if (ac || ad) return overlap_from_shared_end(a, b, ac ? d : c);
+  if (bc || bd) return overlap_from_shared_end(b, a, bc ? d : c);
+  return conflict_without_shared_end(a, b, c, d);
+}
+
+}  // namespace cdf
