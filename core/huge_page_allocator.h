@@ -58,8 +58,8 @@ using BulkVector = std::vector<T, HugePageAllocator<T>>;
 
 /// Reserves room for up to n elements, less where the kernel refuses the address space (strict
 /// overcommit, a small machine): a reserve is only there to spare the copies of growth.
-template <class T>
-void reserve_what_fits(BulkVector<T>& v, std::size_t n) {
+template <class Vector>
+void reserve_what_fits(Vector& v, std::size_t n) {
   for (n = std::min(n, v.max_size()); n > v.capacity(); n /= 2) {
     try {
       v.reserve(n);
