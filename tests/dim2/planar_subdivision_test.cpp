@@ -13,32 +13,48 @@
 namespace cdf {
 namespace {
 
-MeshGraph graph_of(const std::vector<Vec<2>>& nodes, const std::vector<MeshEdge>& edges) {
-  MeshGraph g;
-  for (std::uint32_t i = 0; i < nodes.size(); ++i) g.add_node(nodes[i], 1, i);
-  for (const MeshEdge& e : edges) g.add_edge(e.a, e.b, e.kind);
-  return g;
-}
-
 constexpr EdgeKind contour = EdgeKind::contour;
 constexpr EdgeKind corr = EdgeKind::correspondence;
 
+/// A graph drawn node by node and ring by ring, all nodes on one level.
+struct Drawing {
+  std::vector<Vec<2>> nodes;
+  std::vector<MeshEdge> edges;
+
+  /// Appends the closed ring through `corners` as contour edges.
+  void ring(const std::vector<Vec<2>>& corners) {
+    const auto first = static_cast<std::uint32_t>(nodes.size());
+    const auto size = static_cast<std::uint32_t>(corners.size());
+    nodes.insert(nodes.end(), corners.begin(), corners.end());
+    for (std::uint32_t k = 0; k < size; ++k)
+      edges.push_back({first + k, first + (k + 1) % size, contour});
+  }
+  PolygonMesh subdivision() const {
+    MeshGraph g;
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) g.add_node(nodes[i], 1, i);
+    for (const MeshEdge& e : edges) g.add_edge(e.a, e.b, e.kind);
+    return planar_subdivision(g);
+  }
+};
+
+const std::vector<Vec<2>> unit_square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
 TEST(PlanarSubdivision, ASquareWithACrossingDiagonalPairKeepsOneDiagonal) {
-  const auto m = planar_subdivision(graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1, contour},
-                                                                                {1, 2, contour},
-                                                                                {2, 3, contour},
-                                                                                {3, 0, contour},
-                                                                                {0, 2, corr},
-                                                                                {1, 3, corr}}));
+  Drawing d;
+  d.ring(unit_square);
+  d.edges.insert(d.edges.end(), {{0, 2, corr}, {1, 3, corr}});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.crossing, 1u);
   EXPECT_EQ(m.polygon_count(), 2u);
   test::expect_valid_subdivision(m);
 }
 
 TEST(PlanarSubdivision, HangingEdgesAndIsolatedNodesGo) {
-  const auto m = planar_subdivision(
-      graph_of({{0, 0}, {1, 0}, {0, 1}, {3, 3}, {5, 5}},
-               {{0, 1, contour}, {1, 2, contour}, {2, 0, contour}, {2, 3, corr}}));
+  Drawing d;
+  d.ring({{0, 0}, {1, 0}, {0, 1}});
+  d.nodes.insert(d.nodes.end(), {{3, 3}, {5, 5}});
+  d.edges.push_back({2, 3, corr});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.hanging, 1u);
   EXPECT_EQ(m.repairs.isolated, 2u);
   EXPECT_EQ(m.nodes.size(), 3u);
@@ -47,29 +63,21 @@ TEST(PlanarSubdivision, HangingEdgesAndIsolatedNodesGo) {
 }
 
 TEST(PlanarSubdivision, ABridgeBetweenTwoTrianglesGoes) {
-  const auto m = planar_subdivision(
-      graph_of({{0, 0}, {1, 0}, {0, 1}, {3, 0}, {4, 0}, {3, 1}}, {{0, 1, contour},
-                                                                  {1, 2, contour},
-                                                                  {2, 0, contour},
-                                                                  {3, 4, contour},
-                                                                  {4, 5, contour},
-                                                                  {5, 3, contour},
-                                                                  {1, 3, corr}}));
+  Drawing d;
+  d.ring({{0, 0}, {1, 0}, {0, 1}});
+  d.ring({{3, 0}, {4, 0}, {3, 1}});
+  d.edges.push_back({1, 3, corr});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.bridge, 1u);
   EXPECT_EQ(m.polygon_count(), 2u);
   test::expect_valid_subdivision(m);
 }
 
 TEST(PlanarSubdivision, ANestedSquareIsJoinedToTheOneAroundIt) {
-  const auto m = planar_subdivision(graph_of(
-      {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {3, 1}, {3, 3}, {1, 3}}, {{0, 1, contour},
-                                                                         {1, 2, contour},
-                                                                         {2, 3, contour},
-                                                                         {3, 0, contour},
-                                                                         {4, 5, contour},
-                                                                         {5, 6, contour},
-                                                                         {6, 7, contour},
-                                                                         {7, 4, contour}}));
+  Drawing d;
+  d.ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  d.ring({{1, 1}, {3, 1}, {3, 3}, {1, 3}});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.hole, 2u);
   EXPECT_EQ(m.polygon_count(), 3u);  // the inner square and the ring split in two
   test::expect_valid_subdivision(m);
@@ -79,21 +87,19 @@ TEST(PlanarSubdivision, ANestedSquareIsJoinedToTheOneAroundIt) {
 /// so they are joined in later passes, once those around them have been (none removed).
 TEST(PlanarSubdivision, SquaresWalledInByOthersAreJoinedInLaterPasses) {
   constexpr int rows = 12;
-  std::vector<Vec<2>> nodes{{0, 0}, {3 * rows, 0}, {3 * rows, 3 * rows}, {0, 3 * rows}};
-  std::vector<MeshEdge> edges{{0, 1, contour}, {1, 2, contour}, {2, 3, contour}, {3, 0, contour}};
+  Drawing d;
+  d.ring({{0, 0}, {3 * rows, 0}, {3 * rows, 3 * rows}, {0, 3 * rows}});
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < rows; ++j) {
-      const auto n = static_cast<std::uint32_t>(nodes.size());
       const double x = 3 * i + 1, y = 3 * j + 1;
-      nodes.insert(nodes.end(), {{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}});
-      for (std::uint32_t k = 0; k < 4; ++k) edges.push_back({n + k, n + (k + 1) % 4, contour});
+      d.ring({{x, y}, {x + 1, y}, {x + 1, y + 1}, {x, y + 1}});
     }
   }
-  const auto m = planar_subdivision(graph_of(nodes, edges));
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.island, 0u);
   EXPECT_EQ(m.repairs.isolated, 0u);
   EXPECT_EQ(m.repairs.hole, 2u * rows * rows);
-  EXPECT_EQ(m.nodes.size(), nodes.size());
+  EXPECT_EQ(m.nodes.size(), d.nodes.size());
   test::expect_valid_subdivision(m);
 }
 
@@ -103,25 +109,24 @@ TEST(PlanarSubdivision, SquaresWalledInByOthersAreJoinedInLaterPasses) {
 TEST(PlanarSubdivision, ComponentsNestedLayersDeepAreAllJoined) {
   constexpr int layers = 40, arc = 32;
   constexpr double side = 3 * layers + 10;
-  std::vector<Vec<2>> nodes{{-side, -side}, {side, -side}, {side, side}, {-side, side}};
-  std::vector<MeshEdge> edges{{0, 1, contour}, {1, 2, contour}, {2, 3, contour}, {3, 0, contour}};
+  Drawing d;
+  d.ring({{-side, -side}, {side, -side}, {side, side}, {-side, side}});
   for (int layer = 0; layer < layers; ++layer) {
     const double r = 3 + 3 * layer, gap = layer % 2 == 0 ? std::numbers::pi : 0;
-    const auto n = static_cast<std::uint32_t>(nodes.size());
+    std::vector<Vec<2>> shape;
     for (const double radius : {r, r + 1}) {
       for (int i = 0; i <= arc; ++i) {
         const int k = radius == r ? i : arc - i;  // out along the inner arc, back along the outer
         const double t = gap + 0.35 + (2 * std::numbers::pi - 0.7) * k / arc;
-        nodes.emplace_back(radius * std::cos(t), radius * std::sin(t));
+        shape.emplace_back(radius * std::cos(t), radius * std::sin(t));
       }
     }
-    const auto size = static_cast<std::uint32_t>(nodes.size()) - n;
-    for (std::uint32_t k = 0; k < size; ++k) edges.push_back({n + k, n + (k + 1) % size, contour});
+    d.ring(shape);
   }
-  const auto m = planar_subdivision(graph_of(nodes, edges));
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.island, 0u);
   EXPECT_EQ(m.repairs.hole, 2u * layers);
-  EXPECT_EQ(m.nodes.size(), nodes.size());
+  EXPECT_EQ(m.nodes.size(), d.nodes.size());
   test::expect_valid_subdivision(m);
 }
 
@@ -130,17 +135,15 @@ TEST(PlanarSubdivision, ComponentsNestedLayersDeepAreAllJoined) {
 /// blocked. The square is still joined, by pairs farther off, not removed.
 TEST(PlanarSubdivision, AnIslandWhoseNearestRingNodesAreHiddenIsJoinedNotRemoved) {
   constexpr int hidden = 150;  // nodes along the slit's far side, far more than one pass tries
-  std::vector<Vec<2>> nodes{{0, -10}, {20, -10}, {20, 10}, {0, 10}, {0, 0.01}, {15, 0.01}};
-  for (int i = 0; i <= hidden; ++i) nodes.emplace_back(15.0 * (hidden - i) / hidden, -0.01);
-  const auto ring = static_cast<std::uint32_t>(nodes.size());
-  std::vector<MeshEdge> edges;
-  for (std::uint32_t k = 0; k < ring; ++k) edges.push_back({k, (k + 1) % ring, contour});
-  nodes.insert(nodes.end(), {{7, 0.5}, {8, 0.5}, {8, 1.5}, {7, 1.5}});
-  for (std::uint32_t k = 0; k < 4; ++k) edges.push_back({ring + k, ring + (k + 1) % 4, contour});
-  const auto m = planar_subdivision(graph_of(nodes, edges));
+  std::vector<Vec<2>> slit{{0, -10}, {20, -10}, {20, 10}, {0, 10}, {0, 0.01}, {15, 0.01}};
+  for (int i = 0; i <= hidden; ++i) slit.emplace_back(15.0 * (hidden - i) / hidden, -0.01);
+  Drawing d;
+  d.ring(slit);
+  d.ring({{7, 0.5}, {8, 0.5}, {8, 1.5}, {7, 1.5}});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.island, 0u);
   EXPECT_EQ(m.repairs.hole, 2u);
-  EXPECT_EQ(m.nodes.size(), nodes.size());
+  EXPECT_EQ(m.nodes.size(), d.nodes.size());
   EXPECT_EQ(m.polygon_count(), 3u);
   test::expect_valid_subdivision(m);
 }
@@ -157,13 +160,14 @@ TEST(PlanarSubdivision, RandomTangledGraphsBecomeValidSubdivisions) {
     std::uniform_int_distribution<int> lattice(0, 14);
     std::uniform_real_distribution<double> jitter(-0.3, 0.3);
     const bool on_lattice = seed % 2 == 1;
-    std::vector<Vec<2>> nodes;
+    Drawing d;
+    std::vector<Vec<2>>& nodes = d.nodes;
     for (int i = 0; i < 160; ++i) {
       Vec<2> x(lattice(rng), lattice(rng));
       if (!on_lattice) x += Vec<2>(jitter(rng), jitter(rng));
       nodes.push_back(x);
     }
-    std::vector<MeshEdge> edges;
+    std::vector<MeshEdge>& edges = d.edges;
     std::uniform_int_distribution<std::uint32_t> any(0, nodes.size() - 1);
     const EdgeKind kinds[] = {EdgeKind::surface, contour, EdgeKind::merged, corr};
     for (std::uint32_t a = 0; a < nodes.size(); ++a) {
@@ -182,12 +186,10 @@ TEST(PlanarSubdivision, RandomTangledGraphsBecomeValidSubdivisions) {
     std::uniform_real_distribution<double> place(1, 13);
     for (int t = 0; t < 6; ++t) {
       const Vec<2> c(place(rng), place(rng));
-      const auto n = static_cast<std::uint32_t>(nodes.size());
-      nodes.insert(nodes.end(), {c, c + Vec<2>(0.2, 0.05), c + Vec<2>(0.1, 0.2)});
-      for (std::uint32_t k = 0; k < 3; ++k) edges.push_back({n + k, n + (k + 1) % 3, contour});
+      d.ring({c, c + Vec<2>(0.2, 0.05), c + Vec<2>(0.1, 0.2)});
     }
     std::erase_if(edges, [](const MeshEdge& e) { return e.a == e.b; });
-    const auto m = planar_subdivision(graph_of(nodes, edges));
+    const auto m = d.subdivision();
     SCOPED_TRACE("seed " + std::to_string(seed));
     test::expect_valid_subdivision(m);
     seen.crossing += m.repairs.crossing;
@@ -208,13 +210,11 @@ TEST(PlanarSubdivision, RandomTangledGraphsBecomeValidSubdivisions) {
 /// arithmetic, but its corners are only a rounding wide. The base goes, and the apex becomes a
 /// corner of the square.
 TEST(PlanarSubdivision, ASliverIsJoinedToThePolygonBeyondItsLongestEdge) {
-  const auto m = planar_subdivision(
-      graph_of({{0, 0}, {1, 0}, {1, -1}, {0, -1}, {0.5, 1e-13}}, {{0, 1, contour},
-                                                                  {1, 2, contour},
-                                                                  {2, 3, contour},
-                                                                  {3, 0, contour},
-                                                                  {0, 4, corr},
-                                                                  {4, 1, corr}}));
+  Drawing d;
+  d.ring({{0, 0}, {1, 0}, {1, -1}, {0, -1}});
+  d.nodes.emplace_back(0.5, 1e-13);
+  d.edges.insert(d.edges.end(), {{0, 4, corr}, {4, 1, corr}});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.sliver, 1u);
   EXPECT_EQ(m.polygon_count(), 1u);
   EXPECT_EQ(m.nodes.size(), 5u);
@@ -222,24 +222,23 @@ TEST(PlanarSubdivision, ASliverIsJoinedToThePolygonBeyondItsLongestEdge) {
 }
 
 TEST(PlanarSubdivision, TwoSquaresMeetingAtACornerAreTwoPolygons) {
-  const auto m = planar_subdivision(
-      graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 1}, {2, 2}, {1, 2}}, {{0, 1, contour},
-                                                                          {1, 2, contour},
-                                                                          {2, 3, contour},
-                                                                          {3, 0, contour},
-                                                                          {2, 4, contour},
-                                                                          {4, 5, contour},
-                                                                          {5, 6, contour},
-                                                                          {6, 2, contour}}));
+  Drawing d;
+  d.ring(unit_square);
+  d.nodes.insert(d.nodes.end(), {{2, 1}, {2, 2}, {1, 2}});
+  d.edges.insert(d.edges.end(),
+                 {{2, 4, contour}, {4, 5, contour}, {5, 6, contour}, {6, 2, contour}});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.polygon_count(), 2u);
   EXPECT_EQ(m.repairs.total(), 0u);
   test::expect_valid_subdivision(m);
 }
 
 TEST(PlanarSubdivision, CoincidentNodesBecomeOne) {
-  const auto m = planar_subdivision(
-      graph_of({{0, 0}, {1, 0}, {0, 1}, {1, 0}},
-               {{0, 1, contour}, {1, 2, contour}, {2, 3, corr}, {3, 0, corr}, {2, 0, contour}}));
+  Drawing d;
+  d.ring({{0, 0}, {1, 0}, {0, 1}});
+  d.nodes.emplace_back(1, 0);
+  d.edges.insert(d.edges.end(), {{2, 3, corr}, {3, 0, corr}});
+  const auto m = d.subdivision();
   EXPECT_EQ(m.repairs.coincident, 1u);
   EXPECT_EQ(m.nodes.size(), 3u);
   EXPECT_EQ(m.edges.size(), 3u);
