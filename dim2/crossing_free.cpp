@@ -12,6 +12,7 @@
 
 #include "core/box.h"
 #include "dim2/edge_grid.h"
+#include "dim2/grid_cells.h"
 
 namespace cdf {
 namespace {
@@ -59,21 +60,23 @@ struct CellLists {
   explicit CellLists(std::span<const Segment> segments)
       : CellLists(segments, bounds_of(segments)) {}
   CellLists(std::span<const Segment> segments, const Box<2>& bounds)
-      : grid(bounds, crossing_cell_side(bounds, segments.size(), mean_length(segments)),
-             segments.size()),
+      : grid(bounds, EdgeGrid::cell_side(
+                         bounds, crossing_cell_side(bounds, segments.size(), mean_length(segments)),
+                         segments.size())),
         segment_begin(segments.size() + 1, 0),
-        cell_begin(grid.cell_count() + 1, 0) {
+        cell_begin(grid.size() + 1, 0) {
     for (std::size_t s = 0; s < segments.size(); ++s) {
-      grid.for_each_cell(segments[s].a, segments[s].b, [&](std::size_t cell) {
+      grid.visit_segment(segments[s].a, segments[s].b, [&](std::size_t cell) {
         cells.push_back(static_cast<std::uint32_t>(cell));
         pairs_sharing_cells += cell_begin[cell + 1]++;
+        return false;
       });
       segment_begin[s + 1] = static_cast<std::uint32_t>(cells.size());
     }
     std::partial_sum(cell_begin.begin(), cell_begin.end(), cell_begin.begin());
   }
 
-  EdgeGrid grid;
+  GridCells grid;
   std::vector<std::uint32_t> segment_begin;  ///< segment s passes cells[begin[s], begin[s + 1])
   std::vector<std::uint32_t> cells;
   std::vector<std::uint32_t> cell_begin;  ///< per cell, its first slot

@@ -23,19 +23,8 @@ class EdgeGrid {
     const auto entry = static_cast<std::uint32_t>(ids_.size());
     ids_.push_back(id);
     stamp_.push_back(0);
-    visit_cells(a, b, [&](std::size_t cell) {
+    cells_.visit_segment(a, b, [&](std::size_t cell) {
       lists_[cell].push_back(entry);
-      return false;
-    });
-  }
-
-  std::size_t cell_count() const { return cells_.size(); }
-
-  /// Calls fn(cell) for every cell number the segment [a, b] passes through.
-  template <class Fn>
-  void for_each_cell(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
-    visit_cells(a, b, [&](std::size_t cell) {
-      fn(cell);
       return false;
     });
   }
@@ -45,7 +34,7 @@ class EdgeGrid {
   template <class Pred>
   bool any_near(const Vec<2>& a, const Vec<2>& b, Pred&& pred) {
     ++visit_;
-    return visit_cells(a, b, [&](std::size_t cell) {
+    return cells_.visit_segment(a, b, [&](std::size_t cell) {
       for (const std::uint32_t entry : lists_[cell]) {
         if (stamp_[entry] == visit_) continue;
         stamp_[entry] = visit_;
@@ -55,7 +44,6 @@ class EdgeGrid {
     });
   }
 
- private:
   /// Cells about as long as a typical edge, but never more than a few per expected edge, nor
   /// more than 4096 along an axis.
   static double cell_side(const Box<2>& bounds, double typical_length, std::size_t expected) {
@@ -63,32 +51,8 @@ class EdgeGrid {
     const double side = std::max(typical_length, std::sqrt(extent.prod() / (4.0 * (expected + 1))));
     return std::max(side, extent.maxCoeff() / 4096);
   }
-  /// Visits the cells the segment passes through: column by column, the rows its y-range
-  /// within the column covers, padded so that rounding cannot lose a cell two segments share.
-  /// Stops, and returns true, once fn(cell) returns true.
-  template <class Fn>
-  bool visit_cells(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
-    const Vec<2>& p = a.x() <= b.x() ? a : b;
-    const Vec<2>& q = a.x() <= b.x() ? b : a;
-    const int x0 = cells_.of(p.x(), 0), x1 = cells_.of(q.x(), 0);
-    const double dx = q.x() - p.x(), slope = dx > 0 ? (q.y() - p.y()) / dx : 0;
-    const double pad = 1e-9 * cells_.side();
-    for (int x = x0; x <= x1; ++x) {
-      double ya = p.y(), yb = q.y();
-      if (x0 != x1) {
-        const double left = std::max(p.x(), cells_.start(x, 0));
-        const double right = std::min(q.x(), cells_.start(x + 1, 0));
-        ya = p.y() + slope * (left - p.x());
-        yb = p.y() + slope * (right - p.x());
-      }
-      const int y0 = cells_.of(std::min(ya, yb) - pad, 1);
-      const int y1 = cells_.of(std::max(ya, yb) + pad, 1);
-      for (int y = y0; y <= y1; ++y)
-        if (fn(cells_.index(x, y))) return true;
-    }
-    return false;
-  }
 
+ private:
   GridCells cells_;
   std::vector<std::vector<std::uint32_t>> lists_;  ///< per cell, entries
   /// Per entry (one per insert), the id and the last any_near that tested it: stamps sized to

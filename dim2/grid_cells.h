@@ -1,6 +1,6 @@
 /// @file
 /// The square cells of a uniform grid over a box, numbered row by row: the geometry that
-/// EdgeGrid, BoxGrid and PointGrid share.
+/// EdgeGrid, BoxGrid, PointGrid and the crossing test share.
 #pragma once
 
 #include <algorithm>
@@ -33,6 +33,32 @@ class GridCells {
   double side() const { return 1 / inverse_; }
   /// Where column or row c begins along the axis.
   double start(int c, int axis) const { return lo_[axis] + c / inverse_; }
+
+  /// Visits the cells the segment [a, b] passes through: column by column, the rows its
+  /// y-range within the column covers, padded so that rounding cannot lose a cell two segments
+  /// share. Stops, and returns true, once fn(cell) returns true.
+  template <class Fn>
+  bool visit_segment(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
+    const Vec<2>& p = a.x() <= b.x() ? a : b;
+    const Vec<2>& q = a.x() <= b.x() ? b : a;
+    const int x0 = of(p.x(), 0), x1 = of(q.x(), 0);
+    const double dx = q.x() - p.x(), slope = dx > 0 ? (q.y() - p.y()) / dx : 0;
+    const double pad = 1e-9 * side();
+    for (int x = x0; x <= x1; ++x) {
+      double ya = p.y(), yb = q.y();
+      if (x0 != x1) {
+        const double left = std::max(p.x(), start(x, 0));
+        const double right = std::min(q.x(), start(x + 1, 0));
+        ya = p.y() + slope * (left - p.x());
+        yb = p.y() + slope * (right - p.x());
+      }
+      const int y0 = of(std::min(ya, yb) - pad, 1);
+      const int y1 = of(std::max(ya, yb) + pad, 1);
+      for (int y = y0; y <= y1; ++y)
+        if (fn(index(x, y))) return true;
+    }
+    return false;
+  }
 
  private:
   Vec<2> lo_;
