@@ -1,7 +1,8 @@
 /// Each thesis surface case end to end in one process (thesis Chapter 5 reports 12-22 s per
-/// case), with the seconds of every phase as counters averaged over the iterations; and two
-/// hostile images, thousands of components nested in one another, whose planar repair was
-/// once quadratic.
+/// case), with the seconds of every phase as counters averaged over the iterations; two hostile
+/// images, thousands of components nested in one another, whose planar repair was once
+/// quadratic; and one level far from a small surface, whose long fans of correspondences once
+/// took minutes in the crossing test.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -9,6 +10,7 @@
 #include <random>
 
 #include "algorithms/cases.h"
+#include "dim2/generators.h"
 #include "dim2/image_surface.h"
 
 namespace {
@@ -62,7 +64,31 @@ void hostile_image_case(benchmark::State& state, bool checkerboard) {
   state.counters["islands_removed"] = double(islands);
 }
 
+/// 200 points on a circle of radius 1 and one level state.range(0) away, leaf .01.
+void far_level_case(benchmark::State& state) {
+  cdf::SurfaceJob job;
+  job.levels = {0, double(state.range(0))};
+  job.min_leaf = 0.01;
+  const cdf::Surface surface{cdf::circle_points(cdf::Vec<2>(0, 0), 1, 200), {}};
+  double polygons_seconds = 0;
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const cdf::SurfaceMesh r = cdf::mesh_surface(surface, job);
+    for (const auto& [phase, seconds] : r.seconds)
+      if (phase == "polygons") polygons_seconds += seconds;
+    nodes = r.mesh.nodes.size();
+    benchmark::DoNotOptimize(r.mesh.polygon_nodes.data());
+  }
+  state.counters["polygons_ms"] = benchmark::Counter(1e3 * polygons_seconds / state.iterations());
+  state.counters["nodes"] = double(nodes);
+}
+
 const bool registered = [] {
+  benchmark::RegisterBenchmark("BM_FarLevel", far_level_case)
+      ->Arg(10)
+      ->Arg(100)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark("BM_HostileImage/checkerboard-thick", hostile_image_case, true)
       ->Arg(64)
       ->Unit(benchmark::kMillisecond)
