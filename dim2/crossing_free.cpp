@@ -133,7 +133,8 @@ struct Below {
   /// Whether s lies above t (+1), below (-1) or along it (0), from where s starts, on or after
   /// where t starts.
   int side(std::uint32_t t, std::uint32_t s) const {
-    const int at_start = orient(first[t], last[t], first[s]);
+    // Fans share their start: a turn through an end is zero, which the filter cannot certify.
+    const int at_start = first[s] == first[t] ? 0 : orient(first[t], last[t], first[s]);
     return at_start != 0 ? at_start : orient(first[t], last[t], last[s]);
   }
   bool operator()(std::uint32_t s, std::uint32_t t) const {
@@ -151,9 +152,15 @@ std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> seg
                                                     std::span<const std::uint32_t> ids,
                                                     std::vector<char>& conflicting) {
   std::vector<Vec<2>> first(segments.size()), last(segments.size());
+  // At a point, segments that end there leave before those that start there arrive.
   struct Event {
-    std::uint32_t id;
+    double x, y;
     bool start;
+    std::uint32_t id;
+
+    bool operator<(const Event& e) const {
+      return std::tie(x, y, start, id) < std::tie(e.x, e.y, e.start, e.id);
+    }
   };
   std::vector<Event> events;
   events.reserve(2 * ids.size());
@@ -162,17 +169,10 @@ std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> seg
     const bool forward = sweeps_before(s.a, s.b);
     first[id] = forward ? s.a : s.b;
     last[id] = forward ? s.b : s.a;
-    events.push_back({id, true});
-    events.push_back({id, false});
+    events.push_back({first[id].x(), first[id].y(), true, id});
+    events.push_back({last[id].x(), last[id].y(), false, id});
   }
-  // At a point, segments that end there leave before those that start there arrive.
-  const auto at = [&](const Event& e) -> const Vec<2>& {
-    return e.start ? first[e.id] : last[e.id];
-  };
-  std::sort(events.begin(), events.end(), [&](const Event& e, const Event& f) {
-    if (at(e) != at(f)) return sweeps_before(at(e), at(f));
-    return std::tie(e.start, e.id) < std::tie(f.start, f.id);
-  });
+  std::sort(events.begin(), events.end());
 
   std::pmr::monotonic_buffer_resource pool;
   using Status = std::pmr::set<std::uint32_t, Below>;
