@@ -18,9 +18,11 @@ namespace cdf {
 namespace {
 
 constexpr std::uint32_t none = UINT32_MAX;
-/// Above this many pairs sharing a cell per segment, the grid's tests outweigh the sweep's
-/// (the thesis's cases have 5 to 45; a far level over a small surface, thousands).
-constexpr double max_grid_pairs_per_segment = 256;
+/// Above this many pairs sharing a cell per segment, the grid's tests outweigh the sweep's. The
+/// thesis's cases have 5 to 45; a far level over a small surface thousands (2,800: the sweep
+/// 12 times faster); 95 levels growing from .01 by 1.05 around one, crowded and crossing, 290 (the
+/// grid 20% faster, as most segments conflict and the sweep leaves the grid most of its work).
+constexpr double max_grid_pairs_per_segment = 512;
 
 Box<2> bounds_of(std::span<const Segment> segments) {
   Box<2> b{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};

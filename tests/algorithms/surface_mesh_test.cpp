@@ -191,11 +191,11 @@ TEST(SurfaceMesh, AFarLevelOverASmallSurfaceIsMeshedAsFans) {
   // test's grid, which the sweep decides instead.
   SurfaceJob job;
   job.levels = {0, 10};
-  job.min_leaf = 0.05;
+  job.min_leaf = 0.025;
   const SurfaceMesh r = mesh_surface({circle_points(Vec<2>(0, 0), 1, 60), {}}, job);
   expect_sound(r, job.min_leaf);
   EXPECT_EQ(r.mesh.repairs.crossing, 0u);
-  EXPECT_GT(classify_correspondences(r.mesh).fan, 600u);
+  EXPECT_GT(classify_correspondences(r.mesh).fan, 1200u);
 }
 
 TEST(SurfaceMesh, SegmentsDefineTheSurfaceEdges) {
