@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 
 #include "core/box.h"
@@ -55,6 +57,33 @@ class GridCells {
       const int y0 = of(std::min(ya, yb) - pad, 1);
       const int y1 = of(std::max(ya, yb) + pad, 1);
       for (int y = y0; y <= y1; ++y)
+        if (fn(index(x, y))) return true;
+    }
+    return false;
+  }
+
+  /// Visits the cells the triangle abc overlaps: column by column, the rows between the lowest
+  /// and the highest point of its edges within the column, padded as for a segment.
+  template <class Fn>
+  bool visit_triangle(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, Fn&& fn) const {
+    const double x_lo = std::min({a.x(), b.x(), c.x()}), x_hi = std::max({a.x(), b.x(), c.x()});
+    const double pad = 1e-9 * side();
+    const std::array<std::array<const Vec<2>*, 2>, 3> edges{{{&a, &b}, {&b, &c}, {&c, &a}}};
+    for (int x = of(x_lo, 0); x <= of(x_hi, 0); ++x) {
+      const double left = std::max(x_lo, start(x, 0)), right = std::min(x_hi, start(x + 1, 0));
+      double y_lo = HUGE_VAL, y_hi = -HUGE_VAL;
+      for (auto [p, q] : edges) {
+        if (p->x() > q->x()) std::swap(p, q);
+        const double l = std::max(left, p->x()), r = std::min(right, q->x());
+        if (l > r) continue;
+        const double dx = q->x() - p->x();
+        const double slope = dx > 0 ? (q->y() - p->y()) / dx : 0;
+        const double ya = dx > 0 ? p->y() + slope * (l - p->x()) : p->y();
+        const double yb = dx > 0 ? p->y() + slope * (r - p->x()) : q->y();
+        y_lo = std::min({y_lo, ya, yb});
+        y_hi = std::max({y_hi, ya, yb});
+      }
+      for (int y = of(y_lo - pad, 1); y <= of(y_hi + pad, 1); ++y)
         if (fn(index(x, y))) return true;
     }
     return false;

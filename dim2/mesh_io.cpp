@@ -72,8 +72,7 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
   if (n < 3) return;
   const auto node = [&](std::uint32_t i) { return mesh.polygon_nodes[first + i]; };
   const auto at = [&](std::uint32_t i) -> const Vec<2>& { return mesh.nodes[node(i)]; };
-  // The ring as a linked list, walked once around and resumed after each ear: a restart from
-  // the first corner with every corner tested against every ear made large polygons cubic.
+  // The ring as a linked list, from which each ear clipped is unlinked.
   std::vector<std::uint32_t> prev(n), next(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     prev[i] = (i + n - 1) % n;
@@ -100,43 +99,94 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
   std::partial_sum(cell_begin.begin(), cell_begin.end(), cell_begin.begin());
   std::vector<std::uint32_t> fill(cell_begin.begin(), cell_begin.end() - 1);
   for (const std::uint32_t j : concave) in_cell[fill[cells.index(at(j))]++] = j;
-  const auto is_ear = [&](std::uint32_t i) {
-    if (reflex[i]) return false;
+  // The reflex corner found in the triangle of corner i, or none if i is an ear.
+  constexpr std::uint32_t none = UINT32_MAX;
+  const auto blocker = [&](std::uint32_t i) {
     const std::uint32_t u = prev[i], w = next[i];
     const Vec<2>&a = at(u), &b = at(i), &c = at(w);
     const Vec<2> lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
-    for (int y = cells.of(lo.y(), 1); y <= cells.of(hi.y(), 1); ++y) {
-      for (int x = cells.of(lo.x(), 0); x <= cells.of(hi.x(), 0); ++x) {
-        const std::size_t cell = cells.index(x, y);
-        for (std::uint32_t k = cell_begin[cell]; k < cell_begin[cell + 1]; ++k) {
-          const std::uint32_t j = in_cell[k];
-          if (!reflex[j] || j == u || j == w) continue;
-          const Vec<2>& p = at(j);
-          if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
-          if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) return false;
+    std::uint32_t found = none;
+    // The cells the triangle covers, not its box: long thin ears cross few of their boxes'.
+    cells.visit_triangle(a, b, c, [&](std::size_t cell) {
+      for (std::uint32_t k = cell_begin[cell]; k < cell_begin[cell + 1]; ++k) {
+        const std::uint32_t j = in_cell[k];
+        if (!reflex[j] || j == u || j == w) continue;
+        const Vec<2>& p = at(j);
+        if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+        if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) {
+          found = j;
+          return true;
         }
       }
-    }
-    return true;
+      return false;
+    });
+    return found;
   };
-  std::uint32_t i = 0, left = n, misses = 0;
-  while (left > 3) {
-    // A simple polygon always has an ear; clipping without one only guards a broken invariant.
-    if (!is_ear(i) && ++misses <= left) {
-      i = next[i];
-      continue;
+  // Ears are taken from a stack of candidates. A convex corner that is no ear waits on the reflex
+  // corner found in its triangle: it can become one only when a neighbour is clipped (it is
+  // pushed again) or when that corner turns convex (its waiting corners are). Walking the ring
+  // for ears instead passed the same blocked corners again and again between two clips.
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t i = n; i-- > 0;)
+    if (!reflex[i]) candidates.push_back(i);
+  std::vector<std::uint32_t> waits_on(n, none), first_waiting(n, none), next_waiting(n, none),
+      previous_waiting(n, none);
+  const auto stop_waiting = [&](std::uint32_t i) {
+    const std::uint32_t j = waits_on[i];
+    if (j == none) return;
+    if (previous_waiting[i] != none) {
+      next_waiting[previous_waiting[i]] = next_waiting[i];
+    } else {
+      first_waiting[j] = next_waiting[i];
     }
+    if (next_waiting[i] != none) previous_waiting[next_waiting[i]] = previous_waiting[i];
+    waits_on[i] = none;
+  };
+  const auto wait = [&](std::uint32_t i, std::uint32_t j) {
+    waits_on[i] = j;
+    previous_waiting[i] = none;
+    next_waiting[i] = first_waiting[j];
+    if (first_waiting[j] != none) previous_waiting[first_waiting[j]] = i;
+    first_waiting[j] = i;
+  };
+  std::vector<char> clipped(n, 0);
+  std::uint32_t left = n, last = 0;
+  while (left > 3) {
+    std::uint32_t i = none;
+    while (i == none && !candidates.empty()) {
+      const std::uint32_t c = candidates.back();
+      candidates.pop_back();
+      if (clipped[c] || reflex[c]) continue;
+      stop_waiting(c);
+      const std::uint32_t j = blocker(c);
+      if (j == none) {
+        i = c;
+      } else {
+        wait(c, j);
+      }
+    }
+    // A simple polygon always has an ear; clipping without one only guards a broken invariant.
+    if (i == none) i = last;
     out.push_back({node(prev[i]), node(i), node(next[i])});
-    reflex[i] = 0;
+    clipped[i] = 1;
+    stop_waiting(i);
     next[prev[i]] = next[i];
     prev[next[i]] = prev[i];
-    for (const std::uint32_t j : {prev[i], next[i]})
-      if (reflex[j] && turns_left(j)) reflex[j] = 0;
-    i = prev[i];
+    for (const std::uint32_t j : {prev[i], next[i]}) {
+      if (reflex[j] && turns_left(j)) {
+        reflex[j] = 0;
+        while (first_waiting[j] != none) {
+          const std::uint32_t k = first_waiting[j];
+          stop_waiting(k);
+          candidates.push_back(k);
+        }
+      }
+      candidates.push_back(j);
+    }
+    last = prev[i];
     --left;
-    misses = 0;
   }
-  out.push_back({node(prev[i]), node(i), node(next[i])});
+  out.push_back({node(prev[last]), node(last), node(next[last])});
 }
 
 void write_mesh_msh(const PolygonMesh& mesh, std::ostream& stream) {
