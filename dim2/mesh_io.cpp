@@ -149,6 +149,13 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
     if (first_waiting[j] != none) previous_waiting[first_waiting[j]] = i;
     first_waiting[j] = i;
   };
+  const auto release = [&](std::uint32_t j) {
+    while (first_waiting[j] != none) {
+      const std::uint32_t k = first_waiting[j];
+      stop_waiting(k);
+      candidates.push_back(k);
+    }
+  };
   std::vector<char> clipped(n, 0);
   std::uint32_t left = n, last = 0;
   while (left > 3) {
@@ -170,16 +177,13 @@ void triangulate_polygon(const PolygonMesh& mesh, std::size_t polygon,
     out.push_back({node(prev[i]), node(i), node(next[i])});
     clipped[i] = 1;
     stop_waiting(i);
+    release(i);  // none wait on an ear; only the guard clips a reflex corner
     next[prev[i]] = next[i];
     prev[next[i]] = prev[i];
     for (const std::uint32_t j : {prev[i], next[i]}) {
       if (reflex[j] && turns_left(j)) {
         reflex[j] = 0;
-        while (first_waiting[j] != none) {
-          const std::uint32_t k = first_waiting[j];
-          stop_waiting(k);
-          candidates.push_back(k);
-        }
+        release(j);
       }
       candidates.push_back(j);
     }
