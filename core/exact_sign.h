@@ -1,9 +1,9 @@
 /// @file
 /// The exact sign of a homogeneous polynomial of doubles, written once as a generic expression:
-/// evaluated first with a forward error bound, and only where the bound cannot certify the sign
-/// again in integers (every double is an integer times a power of two). The robust predicates
-/// and the Voronoi-dual meshing's tests are built from it; include it from source files only (it
-/// brings in Boost.Multiprecision).
+/// evaluated first with a forward error bound, then in doubles that know whether every operation
+/// was exact, and only where neither decides the sign again in integers (every double is an integer
+/// times a power of two). The robust predicates and the Voronoi-dual meshing's tests are built from
+/// it; include it from source files only (it brings in Boost.Multiprecision).
 #pragma once
 
 // GCC 12 reports a false maybe-uninitialized inside Boost.Multiprecision's limb storage.
@@ -45,6 +45,52 @@ inline Bounded operator*(const Bounded& a, const Bounded& b) {
                  detail::rounding * std::abs(v)};
 }
 
+/// A double that knows whether every operation that made it was exact, so that its sign is the
+/// expression's. Error-free transformations decide each operation (Knuth's sum, Dekker's
+/// product), which hold away from overflow and underflow: magnitudes outside [1e-250, 1e250]
+/// count as inexact. Inputs on a lattice (pixel coordinates) are exact this way, and their
+/// collinear or cocircular cases no longer take the integer stage.
+struct Unrounded {
+  double value;
+  bool exact;
+
+  Unrounded(double v = 0, bool e = true) : value(v), exact(e) {}  // NOLINT: constants and inputs
+};
+
+namespace detail {
+inline bool representable(double v) {
+  const double a = std::abs(v);
+  return a == 0 || (a >= 1e-250 && a <= 1e250);
+}
+inline bool sum_is_exact(double a, double b, double s) {
+  const double b_virtual = s - a;
+  return (a - (s - b_virtual)) + (b - b_virtual) == 0;
+}
+inline bool product_is_exact(double a, double b, double p) {
+  constexpr double splitter = 134217729.0;  // 2^27 + 1
+  const double ca = splitter * a, cb = splitter * b;
+  const double a_hi = ca - (ca - a), a_lo = a - a_hi;
+  const double b_hi = cb - (cb - b), b_lo = b - b_hi;
+  return a_lo * b_lo - (((p - a_hi * b_hi) - a_lo * b_hi) - a_hi * b_lo) == 0;
+}
+}  // namespace detail
+
+inline Unrounded operator+(const Unrounded& a, const Unrounded& b) {
+  const double s = a.value + b.value;
+  return {s, a.exact && b.exact && detail::representable(s) &&
+                 detail::sum_is_exact(a.value, b.value, s)};
+}
+inline Unrounded operator-(const Unrounded& a, const Unrounded& b) {
+  return a + Unrounded(-b.value, b.exact);
+}
+inline Unrounded operator*(const Unrounded& a, const Unrounded& b) {
+  const double p = a.value * b.value;
+  // A product of nonzero factors that comes out zero has underflowed.
+  const bool zero_ok = p != 0 || a.value == 0 || b.value == 0;
+  return {p, a.exact && b.exact && zero_ok && detail::representable(p) &&
+                 detail::product_is_exact(a.value, b.value, p)};
+}
+
 namespace detail {
 
 /// The sign of `expression` evaluated on x scaled by 2^-low into integers of type Exact (with
@@ -83,6 +129,9 @@ int exact_sign(const std::array<double, N>& x, Expression expression) {
     if (b.value > margin) return 1;
     if (-b.value > margin) return -1;
   }
+  std::array<Unrounded, N> unrounded{};
+  for (std::size_t i = 0; i < N; ++i) unrounded[i] = Unrounded(x[i], detail::representable(x[i]));
+  if (const Unrounded u = expression(unrounded); u.exact) return (u.value > 0) - (u.value < 0);
   int low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
   for (double v : x) {
     if (v == 0) continue;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/exact_sign.h"
 #include "tests/point_sets.h"
 
 namespace cdf::test {
@@ -121,6 +122,24 @@ TYPED_TEST(RobustPredicatesTest, LatticeDegeneraciesAreExactZeros) {
     zeros += orientation<D>(s) == 0 || (orientation<D>(s) != 0 && in_sphere<D>(s, x) == 0);
   }
   EXPECT_GT(zeros, 100);  // the lattice really does produce degenerate cases
+}
+
+/// Half-integers like pixel-face midpoints, also far from the origin as in large images: every
+/// difference and product is exact in doubles, which the stage before the integers decides.
+TYPED_TEST(RobustPredicatesTest, HalfPixelLatticesAgreeWithTheOracle) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<int> coord(0, 6);
+  for (const double offset : {0.0, 4096.5, 1e6}) {
+    for (int t = 0; t < 2000; ++t) {
+      std::array<Vec<D>, D + 1> s;
+      Vec<D> x;
+      for (auto& p : s)
+        for (int i = 0; i < D; ++i) p[i] = offset + 0.5 * coord(rng);
+      for (int i = 0; i < D; ++i) x[i] = offset + 0.5 * coord(rng);
+      expect_oracle<D>(s, x);
+    }
+  }
 }
 
 TYPED_TEST(RobustPredicatesTest, NearlyDegenerateInputs) {
@@ -236,6 +255,20 @@ TEST(RobustPredicatesTest3D, InlineOrientAndLiftedAgreeWithTheExactPredicates) {
   EXPECT_EQ(lifted(o, y, x, z, xyz), 0);
   const Vec<3> tiny(1e-300, 0, 0), tiny2(0, 1e-300, 0), tiny3(0, 0, 1e-300);
   EXPECT_EQ(orient(o, tiny, tiny2, tiny3), orientation<3>({o, tiny, tiny2, tiny3}));
+}
+
+/// Each operation is exact only when its result is the exact value: rounded sums and products,
+/// and magnitudes where the error-free transformations fail (underflow, overflow), are not.
+TEST(Unrounded, FlagsEveryRoundedOperation) {
+  const auto exact = [](const Unrounded& u) { return u.exact; };
+  EXPECT_TRUE(exact(Unrounded(3.5) * Unrounded(-4096.25) - Unrounded(7.0)));
+  EXPECT_FALSE(exact(Unrounded(1.0) + Unrounded(std::ldexp(1.0, -60))));
+  const double wide = 1 + std::ldexp(1.0, -30);
+  EXPECT_FALSE(exact(Unrounded(wide) * Unrounded(wide)));  // 61 significant bits
+  EXPECT_FALSE(exact(Unrounded(1e-200) * Unrounded(1e-200)));
+  EXPECT_FALSE(exact(Unrounded(1e200) * Unrounded(1e200)));
+  EXPECT_FALSE(exact(Unrounded(0.1, false) + Unrounded(0.0)));
+  EXPECT_FALSE(exact(Unrounded(0.0) * Unrounded(1e-300, false)));  // an input out of range taints
 }
 
 }  // namespace
