@@ -43,21 +43,10 @@ class GridCells {
   bool visit_segment(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
     const Vec<2>& p = a.x() <= b.x() ? a : b;
     const Vec<2>& q = a.x() <= b.x() ? b : a;
-    const int x0 = of(p.x(), 0), x1 = of(q.x(), 0);
-    const double dx = q.x() - p.x(), slope = dx > 0 ? (q.y() - p.y()) / dx : 0;
-    const double pad = 1e-9 * side();
-    for (int x = x0; x <= x1; ++x) {
-      double ya = p.y(), yb = q.y();
-      if (x0 != x1) {
-        const double left = std::max(p.x(), start(x, 0));
-        const double right = std::min(q.x(), start(x + 1, 0));
-        ya = p.y() + slope * (left - p.x());
-        yb = p.y() + slope * (right - p.x());
-      }
-      const int y0 = of(std::min(ya, yb) - pad, 1);
-      const int y1 = of(std::max(ya, yb) + pad, 1);
-      for (int y = y0; y <= y1; ++y)
-        if (fn(index(x, y))) return true;
+    for (int x = of(p.x(), 0); x <= of(q.x(), 0); ++x) {
+      const auto [ya, yb] =
+          ys_within(p, q, std::max(p.x(), start(x, 0)), std::min(q.x(), start(x + 1, 0)));
+      if (visit_rows(x, std::min(ya, yb), std::max(ya, yb), fn)) return true;
     }
     return false;
   }
@@ -67,7 +56,6 @@ class GridCells {
   template <class Fn>
   bool visit_triangle(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, Fn&& fn) const {
     const double x_lo = std::min({a.x(), b.x(), c.x()}), x_hi = std::max({a.x(), b.x(), c.x()});
-    const double pad = 1e-9 * side();
     const std::array<std::array<const Vec<2>*, 2>, 3> edges{{{&a, &b}, {&b, &c}, {&c, &a}}};
     for (int x = of(x_lo, 0); x <= of(x_hi, 0); ++x) {
       const double left = std::max(x_lo, start(x, 0)), right = std::min(x_hi, start(x + 1, 0));
@@ -76,20 +64,31 @@ class GridCells {
         if (p->x() > q->x()) std::swap(p, q);
         const double l = std::max(left, p->x()), r = std::min(right, q->x());
         if (l > r) continue;
-        const double dx = q->x() - p->x();
-        const double slope = dx > 0 ? (q->y() - p->y()) / dx : 0;
-        const double ya = dx > 0 ? p->y() + slope * (l - p->x()) : p->y();
-        const double yb = dx > 0 ? p->y() + slope * (r - p->x()) : q->y();
+        const auto [ya, yb] = ys_within(*p, *q, l, r);
         y_lo = std::min({y_lo, ya, yb});
         y_hi = std::max({y_hi, ya, yb});
       }
-      for (int y = of(y_lo - pad, 1); y <= of(y_hi + pad, 1); ++y)
-        if (fn(index(x, y))) return true;
+      if (visit_rows(x, y_lo, y_hi, fn)) return true;
     }
     return false;
   }
 
  private:
+  /// The y of segment pq (p.x <= q.x) at l and at r, p.x <= l <= r <= q.x: exact at its ends.
+  static std::array<double, 2> ys_within(const Vec<2>& p, const Vec<2>& q, double l, double r) {
+    const double dx = q.x() - p.x(), slope = dx > 0 ? (q.y() - p.y()) / dx : 0;
+    const auto inside = [&](double x) { return p.y() + slope * (x - p.x()); };
+    return {l == p.x() ? p.y() : inside(l), r == q.x() ? q.y() : inside(r)};
+  }
+  /// Calls fn on the cells of column x from row y_lo to y_hi, widened by a rounding's worth.
+  template <class Fn>
+  bool visit_rows(int x, double y_lo, double y_hi, Fn& fn) const {
+    const double pad = 1e-9 * side();
+    for (int y = of(y_lo - pad, 1); y <= of(y_hi + pad, 1); ++y)
+      if (fn(index(x, y))) return true;
+    return false;
+  }
+
   Vec<2> lo_;
   double inverse_;
   int count_[2];
