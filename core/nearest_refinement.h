@@ -18,6 +18,7 @@
 #include "core/cell_field.h"
 #include "core/dominance.h"
 #include "core/errors.h"
+#include "core/root.h"
 #include "core/tree.h"
 
 namespace cdf {
@@ -168,10 +169,14 @@ class NearestDescent {
 /// loose bound keeps, and no lists are stored. `visit(node,
 /// box, list)` is called once per leaf; `list` is a superset of the sites nearest somewhere in the
 /// closed box, dominance-cut unless longer than 64.
+/// @throw InputError for a root whose squared distances leave the normal doubles (see
+///        require_normal_squares; leaves stop by the sites' spacing, so the root's side is the
+///        scale that counts)
 /// @throw LimitError when refinement would need more leaves than `max_leaves`
 template <int D, class Visit>
 Tree<D> refine_for_nearest(const PointSet<D>& points, const Cube<D>& root,
                            const NearestRefinement& rule, Visit&& visit) {
+  require_normal_squares(root.side, root.side, "the root's side");
   Tree<D> tree(root.lo, root.side);
   tree.reserve(std::min(rule.max_leaves, points.size() * 16) * 8 / 7 + 1);
   detail::NearestDescent<D, Visit> descent(points, tree, rule, visit);

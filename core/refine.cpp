@@ -3,11 +3,13 @@
 #include <cmath>
 
 #include "core/cell_field.h"
+#include "core/root.h"
 #include "core/text_fields.h"
 
 namespace cdf {
 
-void validate(const RefineOptions& options, double root_side, int tree_max_depth) {
+void validate(const RefineOptions& options, double root_side, double root_magnitude,
+              int tree_max_depth) {
   if (!std::isfinite(options.min_leaf) || !(options.min_leaf > 0))
     throw InputError("--min-leaf: must be a positive finite number, not " +
                      format_real(options.min_leaf, 6));
@@ -23,6 +25,13 @@ void validate(const RefineOptions& options, double root_side, int tree_max_depth
     throw InputError("--min-leaf: " + format_real(options.min_leaf, 6) + " needs more than " +
                      std::to_string(tree_max_depth) + " levels below a root of side " +
                      format_real(root_side, 6));
+  require_normal_squares(root_side, options.min_leaf, "--min-leaf");
+  if (const double finest = finest_leaf_at(root_magnitude); options.min_leaf < finest) {
+    throw InputError("--min-leaf: " + format_real(options.min_leaf, 6) +
+                     " is finer than doubles resolve at coordinates near " +
+                     format_real(root_magnitude, 6) + " (at least " + format_real(finest, 2) +
+                     "): move the points nearer the origin or raise --min-leaf");
+  }
 }
 
 }  // namespace cdf

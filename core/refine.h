@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -40,10 +41,25 @@ struct RefineOptions {
   std::function<void(std::size_t)> progress;
 };
 
-/// Checks the options against the root and the tree's limits.
+/// The largest absolute coordinate of the root's corners.
+template <int D>
+double magnitude(const Cube<D>& root) {
+  return root.lo.cwiseAbs().cwiseMax((root.lo.array() + root.side).abs().matrix()).maxCoeff();
+}
+
+/// The finest leaf doubles resolve at coordinates of this magnitude: 4,096 times their spacing
+/// there. Finer leaves round to boxes of no width, or to boxes their subsamples cannot split.
+inline double finest_leaf_at(double magnitude) {
+  return 4096 * std::ldexp(magnitude, -52);
+}
+
+/// Checks the options against the root and the tree's limits. `root_magnitude` is the root's
+/// magnitude().
 /// @throw InputError for a non-positive or non-finite min_leaf, subsamples out of [1, 64], a
-///        max_depth beyond the tree's, or a min_leaf that needs more levels than the tree has
-void validate(const RefineOptions& options, double root_side, int tree_max_depth);
+///        max_depth beyond the tree's, a min_leaf that needs more levels than the tree has, or
+///        one that doubles at the root's coordinates cannot resolve (its leaves would collapse)
+void validate(const RefineOptions& options, double root_side, double root_magnitude,
+              int tree_max_depth);
 
 namespace detail {
 
@@ -126,7 +142,7 @@ Field<D> refine_root_down(const PointSet<D>& points, const Cube<D>& root,
                           const RefineOptions& options, Predicate split) {
   if (points.empty()) throw InputError("the point set is empty");
   Tree<D> tree(root.lo, root.side);
-  validate(options, root.side, Tree<D>::max_depth);
+  validate(options, root.side, magnitude(root), Tree<D>::max_depth);
   Field<D> field(points, std::move(tree), options.subsamples, options.narrow);
   // Measured fields have 30 to 200 leaves per point, and up to 2,900 candidates per point in
   // 3D. The reserve is address space only: its pages are touched as they fill, where a growing

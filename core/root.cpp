@@ -38,6 +38,17 @@ void require_inside(const PointSet<D>& points, const Cube<D>& root) {
                      std::to_string(points.size()) + " surface points lie outside the root");
 }
 
+void require_normal_squares(double root_side, double finest_leaf, const std::string& what) {
+  if (root_side > largest_root_side)
+    throw InputError("the root's side, " + format_real(root_side, 3) +
+                     ", makes squared distances overflow doubles (at most " +
+                     format_real(largest_root_side, 3) + "): scale the points down");
+  if (finest_leaf < smallest_leaf)
+    throw InputError(what + ", " + format_real(finest_leaf, 3) +
+                     ", makes squared distances underflow doubles (at least " +
+                     format_real(smallest_leaf, 3) + "): scale the points up");
+}
+
 template <int D>
 Cube<D> parse_root(const std::string& text) {
   const auto v = parse_real_list(text, "--root");

@@ -1,7 +1,10 @@
 /// @file
 /// The default root: the smallest cube around the points' bounding box, grown by 10% and by the
-/// largest distance level, so that every level within reach of the points lies inside it.
+/// largest distance level, so that every level within reach of the points lies inside it; and
+/// the scales a root must keep for its squared distances to stay normal doubles.
 #pragma once
+
+#include <string>
 
 #include "core/point_set.h"
 
@@ -16,6 +19,17 @@ Cube<D> default_root(const PointSet<D>& points, double max_level);
 /// @throw InputError saying how many of the surface points lie outside the root, if any do
 template <int D>
 void require_inside(const PointSet<D>& points, const Cube<D>& root);
+
+/// The fields' bounds and the predicates' fast stages need squared distances to be normal
+/// doubles: across the root (below about 1e308) and between points a finest leaf apart (above
+/// about 1e-300). Beyond these the squares overflow or underflow, bounds stop pruning, and every
+/// predicate falls to its slowest exact stage.
+inline constexpr double largest_root_side = 1e153;
+inline constexpr double smallest_leaf = 1e-150;
+
+/// @throw InputError for a root side above largest_root_side or a finest leaf below
+///        smallest_leaf, naming `what` sets the finest leaf
+void require_normal_squares(double root_side, double finest_leaf, const std::string& what);
 
 /// Parses `X0,Y0[,Z0],SIDE`.
 /// @throw InputError for the wrong count, a non-finite value or a side that is not positive

@@ -36,5 +36,30 @@ TYPED_TEST(PointQueryTest, AnswersEqualBruteForceEvenOnDenseSpheres) {
   }
 }
 
+/// Far from the origin the path stops where doubles stop resolving leaves; the answer, taken
+/// from the candidates, is still exact.
+TYPED_TEST(PointQueryTest, AnswersFarFromTheOriginAreExact) {
+  constexpr int D = TypeParam::value;
+  const Vec<D> far = Vec<D>::Constant(1e12);
+  const PointSet<D> unit = lattice<D>(D == 2 ? 12 : 5);
+  std::vector<Vec<D>> shifted;
+  for (const Vec<D>& p : unit.coords()) shifted.push_back(p + far);
+  const PointSet<D> pts(std::move(shifted));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int q = 0; q < 20; ++q) {
+    Vec<D> x = far;
+    for (int i = 0; i < D; ++i) x[i] += u(rng);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& p : pts.coords()) best = std::min(best, dist2(p, x));
+    std::vector<PointId> ties;
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      if (dist2(pts[PointId(k)], x) == best) ties.push_back(PointId(k));
+    const Closest c = query_point<D>(pts, {far - Vec<D>::Constant(0.25), 1.5}, x);
+    ASSERT_EQ(c.dist2, best);
+    ASSERT_EQ(c.points, ties);
+  }
+}
+
 }  // namespace
 }  // namespace cdf::test

@@ -107,6 +107,20 @@ bad "zero min-leaf" "--min-leaf: must be a positive" $(field --points "$work/p2.
 bad "negative min-leaf" "--min-leaf: must be a positive" $(field --points "$work/p2.txt" --min-leaf -1)
 bad "nan min-leaf" "--min-leaf: 'nan' is not a finite number" $(field --points "$work/p2.txt" --min-leaf nan)
 bad "tiny min-leaf" "needs more than 31 levels" $(field --points "$work/p2.txt" --min-leaf 1e-300)
+printf '1e200 0\n1e200 1\n1e200 2\n' > "$work/far.txt"
+bad "min-leaf finer than doubles resolve" "finer than doubles resolve at coordinates near 1e+200" \
+  $(field --points "$work/far.txt" --min-leaf 0.1)
+bad "surface leaves finer than doubles resolve" "finer than doubles resolve" \
+  surface --points "$work/far.txt" --levels 0,1 --min-leaf 0.1 --out "$work/sdir"
+printf '1e160 0\n-1e160 0\n0 1e160\n' > "$work/vast.txt"
+printf '1e-200 0\n-1e-200 0\n0 1e-200\n' > "$work/minute.txt"
+printf '1e-200 0 0\n-1e-200 0 0\n0 1e-200 0\n0 0 1e-200\n' > "$work/minute3.txt"
+bad "squares that overflow" "overflow doubles" $(field --points "$work/vast.txt" --min-leaf 1e158)
+bad "squares that underflow" "underflow doubles" $(field --points "$work/minute.txt" --min-leaf 1e-205)
+bad "voronoi squares that overflow" "overflow doubles" voronoi --points "$work/vast.txt" --out-edges "$work/out.csv"
+bad "voronoi squares that underflow" "underflow doubles" voronoi --points "$work/minute.txt" --out-edges "$work/out.csv"
+bad "3D voronoi squares that underflow" "underflow doubles" voronoi --dim 3 --points "$work/minute3.txt" --out-edges "$work/out.csv"
+bad "query squares that overflow" "overflow doubles" query --points "$work/vast.txt" --at 0,0
 bad "zero subsamples" "--subsamples: must be a whole number from 1 to 64" $(field --points "$work/p2.txt" --min-leaf 0.1 --subsamples 0)
 bad "negative level" "--levels: -1 is negative" $(field --points "$work/p2.txt" --min-leaf 0.1 --levels -1,2)
 bad "unsorted levels" "must be increasing, and 1 follows 2" $(field --points "$work/p2.txt" --min-leaf 0.1 --levels 2,1)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <random>
 
+#include "core/nearest_refinement.h"
 #include "core/refine.h"
 #include "core/surface_out.h"
 #include "tests/core/field_invariants.h"
@@ -201,6 +202,48 @@ TYPED_TEST(FieldTest, LimitsFailClearly) {
   EXPECT_THROW(refine_root_down(pts, {Vec<D>::Zero(), 0}, o, SeveralLocations<D>(pts)), InputError);
   EXPECT_THROW(refine_root_down(PointSet<D>(), {Vec<D>::Zero(), 1}, o, SeveralLocations<D>(pts)),
                InputError);
+}
+
+/// Squared distances must stay normal doubles: roots too large for them, and leaves too small,
+/// are refused before any refinement.
+TYPED_TEST(FieldTest, ScalesWhoseSquaresLeaveTheDoublesAreRefused) {
+  constexpr int D = TypeParam::value;
+  RefineOptions o;
+  for (const double scale : {1e160, 1e-200}) {
+    const PointSet<D> unit = uniform<D>(20, 5);
+    std::vector<Vec<D>> scaled;
+    for (const Vec<D>& p : unit.coords()) scaled.push_back(scale * p);
+    const PointSet<D> pts(std::move(scaled));
+    const Cube<D> root{Vec<D>::Zero(), scale};
+    o.min_leaf = scale / 64;
+    EXPECT_THROW(refine_root_down(pts, root, o, SeveralLocations<D>(pts)), InputError) << scale;
+    EXPECT_THROW(
+        refine_for_nearest<D>(pts, root, NearestRefinement{},
+                              [](const Node<D>&, const Box<D>&, std::span<const PointId>) {}),
+        InputError)
+        << scale;
+  }
+}
+
+/// Far from the origin doubles are sparse: a leaf finer than 4,096 of their steps is refused
+/// rather than built as boxes of no width, and one just coarser is built and keeps the invariants.
+TYPED_TEST(FieldTest, LeavesFinerThanTheDoublesAtTheRootAreRefused) {
+  constexpr int D = TypeParam::value;
+  for (const double far : {1e11, 1e200}) {
+    const PointSet<D> unit = uniform<D>(50, 3);
+    std::vector<Vec<D>> shifted;
+    for (const Vec<D>& p : unit.coords()) shifted.push_back(p + Vec<D>::Constant(far));
+    const PointSet<D> pts(std::move(shifted));
+    const Cube<D> root{Vec<D>::Constant(far - 0.25), 1.5};
+    const double finest = finest_leaf_at(magnitude(root));
+    RefineOptions o;
+    o.min_leaf = finest / 2;
+    EXPECT_THROW(refine_root_down(pts, root, o, SeveralLocations<D>(pts)), InputError) << far;
+    if (finest > 1) continue;
+    o.min_leaf = finest;
+    const Field<D> f = refine_root_down(pts, root, o, SeveralLocations<D>(pts));
+    expect_field_invariants(f, 40, 4);
+  }
 }
 
 }  // namespace
