@@ -34,10 +34,15 @@ Box<2> bounds_of(std::span<const Segment> segments) {
   return b;
 }
 
-double mean_length(std::span<const Segment> segments) {
+/// The mean length of the segments numbered `ids`, or of all of them for no ids.
+double mean_length(std::span<const Segment> segments, std::span<const std::uint32_t> ids = {}) {
+  const std::size_t count = ids.empty() ? segments.size() : ids.size();
   double sum = 0;
-  for (const Segment& s : segments) sum += (s.b - s.a).norm();
-  return segments.empty() ? 0 : sum / double(segments.size());
+  for (std::size_t k = 0; k < count; ++k) {
+    const Segment& s = segments[ids.empty() ? k : ids[k]];
+    sum += (s.b - s.a).norm();
+  }
+  return count == 0 ? 0 : sum / double(count);
 }
 
 /// The cell side for the crossing test over `edges` segments of mean length `mean` in `bounds`.
@@ -218,11 +223,9 @@ std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> seg
 /// Marks every segment of `kept` (mutually free of conflicts) that conflicts with one of `others`.
 void mark_conflicts_with(std::span<const Segment> segments, std::span<const std::uint32_t> kept,
                          std::span<const std::uint32_t> others, std::vector<char>& conflicting) {
-  double mean = 0;
-  for (const std::uint32_t id : kept) mean += (segments[id].b - segments[id].a).norm();
-  mean /= double(kept.size());
   const Box<2> bounds = bounds_of(segments);
-  EdgeGrid grid(bounds, crossing_cell_side(bounds, kept.size(), mean), kept.size());
+  EdgeGrid grid(bounds, crossing_cell_side(bounds, kept.size(), mean_length(segments, kept)),
+                kept.size());
   for (const std::uint32_t id : kept) grid.insert(id, segments[id].a, segments[id].b);
   for (const std::uint32_t id : others) {
     const Segment& s = segments[id];
