@@ -15,6 +15,8 @@
 #include "core/root.h"
 #include "dim2/delaunay.h"
 #include "dim2/delaunay_faces.h"
+#include "dim2/edge_grid.h"
+#include "dim2/segment_conflict.h"
 #include "dim2/voronoi_edge.h"
 
 namespace cdf {
@@ -153,9 +155,42 @@ class EdgeSearch {
   EdgeSet found_;
 };
 
+/// The triangles a boundary segment that is no Delaunay edge passes through: each has an edge
+/// the segment meets other than at a shared end.
+std::vector<bool> passed_by_missing(
+    std::span<const Vec<2>> xy,
+    const std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>>& sides,
+    std::span<const BoundarySegment> segments, std::size_t triangle_count) {
+  std::vector<bool> passed(triangle_count, false);
+  std::vector<std::uint32_t> missing;
+  for (std::uint32_t i = 0; i < segments.size(); ++i)
+    if (!sides.contains(key(segments[i][0], segments[i][1]))) missing.push_back(i);
+  if (missing.empty()) return passed;
+  Box<2> bounds{xy.front(), xy.front()};
+  double length = 0;
+  for (const Vec<2>& p : xy) bounds = {bounds.lo.cwiseMin(p), bounds.hi.cwiseMax(p)};
+  for (const std::uint32_t i : missing)
+    length += (xy[segments[i][1]] - xy[segments[i][0]]).norm() / double(missing.size());
+  EdgeGrid grid(bounds, length, missing.size());
+  for (const std::uint32_t i : missing) grid.insert(i, xy[segments[i][0]], xy[segments[i][1]]);
+  for (const auto& [k, two] : sides) {
+    const Vec<2>&p = xy[k >> 32], &q = xy[k & 0xffffffffu];
+    if (!grid.any_near(p, q, [&](std::uint32_t i) {
+          return segments_conflict(p, q, xy[segments[i][0]], xy[segments[i][1]]);
+        }))
+      continue;
+    for (const std::uint32_t t : two)
+      if (t != UINT32_MAX) passed[t] = true;
+  }
+  return passed;
+}
+
 /// Marks the triangles inside holes: those on the right of a boundary segment, and every
-/// triangle reached from them without crossing one.
-std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangles,
+/// triangle reached from them without crossing one. Where a segment is no Delaunay edge (a
+/// site too near it), no edge stops the flood: the triangles it passes through are marked when
+/// reached but lead no further, so the flood stays on the hole's side of it.
+std::vector<bool> in_holes(std::span<const Vec<2>> xy,
+                           std::span<const std::array<std::uint32_t, 3>> triangles,
                            std::span<const BoundarySegment> segments) {
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> sides;
   sides.reserve(triangles.size() * 2);
@@ -167,6 +202,7 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
       if (!fresh) it->second[1] = t;
     }
   }
+  const std::vector<bool> stops = passed_by_missing(xy, sides, segments, triangles.size());
   std::unordered_set<std::uint64_t> boundary;
   for (const auto& s : segments) boundary.insert(key(s[0], s[1]));
   std::vector<bool> hole(triangles.size(), false);
@@ -181,7 +217,7 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
       for (int i = 0; i < 3; ++i) {
         if (v[i] == s[1] && v[(i + 1) % 3] == s[0] && !hole[t]) {
           hole[t] = true;
-          stack.push_back(t);
+          if (!stops[t]) stack.push_back(t);
         }
       }
     }
@@ -195,7 +231,7 @@ std::vector<bool> in_holes(std::span<const std::array<std::uint32_t, 3>> triangl
       for (const std::uint32_t u : sides.find(k)->second) {
         if (u != none && !hole[u]) {
           hole[u] = true;
-          stack.push_back(u);
+          if (!stops[u]) stack.push_back(u);
         }
       }
     }
@@ -301,7 +337,7 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
     for (const auto& d : faces.diagonals) edges.push_back(key(d[0], d[1]));
     triangles = std::move(faces.triangles);
   } else {
-    const std::vector<bool> hole = in_holes(faces.triangles, segments);
+    const std::vector<bool> hole = in_holes(points->coords(), faces.triangles, segments);
     for (std::size_t t = 0; t < faces.triangles.size(); ++t) {
       const auto& v = faces.triangles[t];
       if (!is_site(v[0]) || !is_site(v[1]) || !is_site(v[2])) continue;

@@ -162,31 +162,66 @@ TEST(VoronoiMesh, KeepsTheHoleOfTheThesisCase) {
   EXPECT_EQ(mesh.counts.hole_triangles, 0u);
 }
 
+/// Random sites around a rotated hexagonal hole (clockwise: the domain outside, on the left)
+/// whose sides are sampled at the sites' spacing; no site within `margin` of its corners' circle.
+VoronoiInput hexagon_hole(unsigned seed, double margin) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec<2>> corners;
+  const double turn = u(rng);
+  for (int k = 5; k >= 0; --k)
+    corners.emplace_back(0.5 + 0.25 * std::cos(turn + k * M_PI / 3),
+                         0.5 + 0.25 * std::sin(turn + k * M_PI / 3));
+  PolyFile poly;
+  for (std::size_t k = 0; k < 6; ++k)
+    for (int i = 0; i < 5; ++i)
+      poly.vertices.push_back(corners[k] + (corners[(k + 1) % 6] - corners[k]) * (i / 5.0));
+  for (std::uint32_t i = 0; i < 30; ++i) poly.segments.push_back({i, (i + 1) % 30});
+  std::vector<Vec<2>> sites;
+  while (sites.size() < 400) {
+    const Vec<2> x(u(rng), u(rng));
+    if ((x - Vec<2>(0.5, 0.5)).norm() > 0.25 + margin) sites.push_back(x);
+  }
+  return with_boundary(sites, poly);
+}
+
+double area_of(const std::vector<Vec<2>>& sites,
+               const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  double area = 0;
+  for (const auto& t : triangles) {
+    const Vec<2>&a = sites[t[0]], &b = sites[t[1]], &c = sites[t[2]];
+    area += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
+  }
+  return area;
+}
+
 TEST(VoronoiMesh, KeepsRandomPolygonalHoles) {
-  // Random sites around a rotated hexagon whose sides are sampled at the sites' spacing.
   for (const unsigned seed : {1u, 2u, 3u, 4u}) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Vec<2>> corners;
-    const double turn = u(rng);
-    for (int k = 5; k >= 0; --k)  // clockwise: the domain outside, on the left
-      corners.emplace_back(0.5 + 0.25 * std::cos(turn + k * M_PI / 3),
-                           0.5 + 0.25 * std::sin(turn + k * M_PI / 3));
-    PolyFile poly;
-    for (std::size_t k = 0; k < 6; ++k)
-      for (int i = 0; i < 5; ++i)
-        poly.vertices.push_back(corners[k] + (corners[(k + 1) % 6] - corners[k]) * (i / 5.0));
-    for (std::uint32_t i = 0; i < 30; ++i) poly.segments.push_back({i, (i + 1) % 30});
-    std::vector<Vec<2>> sites;
-    while (sites.size() < 400) {
-      const Vec<2> x(u(rng), u(rng));
-      if ((x - Vec<2>(0.5, 0.5)).norm() > 0.25 + 0.03) sites.push_back(x);
-    }
-    const VoronoiInput input = with_boundary(sites, poly);
+    const VoronoiInput input = hexagon_hole(seed, 0.03);
     VoronoiJob job;
     job.segments = input.segments;
     const VoronoiMesh mesh = mesh_voronoi(input.sites, job);
     expect_holes_kept(input, mesh, ring_area(input.sites, input.segments));
+  }
+}
+
+/// A site just outside one side of the hole makes that side no Delaunay edge: the hole is still
+/// removed, and the flood from the other sides does not run through the gap into the domain.
+TEST(VoronoiMesh, AHoleWithASideMissingKeepsTheDomain) {
+  for (const unsigned seed : {1u, 2u, 3u, 4u}) {
+    VoronoiInput input = hexagon_hole(seed, 0.03);
+    const auto& side = input.segments[7];
+    const Vec<2> a = input.sites[side[0]], b = input.sites[side[1]];
+    const Vec<2> out(-(b - a).y(), (b - a).x());  // the domain's side: left of a -> b
+    input.sites.push_back(0.5 * (a + b) + 0.05 * out);
+    VoronoiJob job;
+    job.segments = input.segments;
+    const VoronoiMesh mesh = mesh_voronoi(input.sites, job);
+    EXPECT_GE(mesh.counts.missing_segments, 1u) << seed;
+    const double hull = area_of(input.sites, mesh_voronoi(input.sites, {}).triangles);
+    const double hole = ring_area(input.sites, input.segments);
+    // Only the few triangles the missing side passes through may fall either way.
+    EXPECT_NEAR(area_of(input.sites, mesh.triangles), hull - hole, 0.05 * hole) << seed;
   }
 }
 
