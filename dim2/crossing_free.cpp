@@ -94,13 +94,13 @@ struct CellLists {
 
 /// The greedy search over a grid. Every cell gets a slot for each segment through it, and only
 /// kept ones fill them, in priority order: a segment is checked against the kept ones before
-/// it, read from contiguous slots.
+/// it, whose ranks it reads from contiguous slots (a rank, not a copy of the segment: slots
+/// outnumber segments several times where segments are long).
 std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLists& lists) {
   std::vector<std::uint32_t> slot_end(lists.cell_begin.begin(), lists.cell_begin.end() - 1);
   // Filled before read: default-initialised, not zeroed (megabytes for large meshes).
-  const auto slots = std::make_unique_for_overwrite<Segment[]>(lists.cells.size());
-  // A segment through several cells meets a kept one in each it shares: tested once.
   const auto slot_rank = std::make_unique_for_overwrite<std::uint32_t[]>(lists.cells.size());
+  // A segment through several cells meets a kept one in each it shares: tested once.
   std::vector<std::uint32_t> tested(segments.size(), none);
   std::vector<char> kept(segments.size(), 0);
   for (std::uint32_t rank = 0; rank < segments.size(); ++rank) {
@@ -112,16 +112,14 @@ std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLi
     for (std::size_t k = 0; k < through.size() && !clash; ++k) {
       const std::uint32_t cell = through[k];
       for (std::uint32_t i = lists.cell_begin[cell]; i < slot_end[cell] && !clash; ++i) {
-        if (through.size() > 1 && std::exchange(tested[slot_rank[i]], rank) == rank) continue;
-        clash = s.conflicts(slots[i]);
+        const std::uint32_t other = slot_rank[i];
+        if (through.size() > 1 && std::exchange(tested[other], rank) == rank) continue;
+        clash = s.conflicts(segments[other]);
       }
     }
     if (clash) continue;
     kept[rank] = 1;
-    for (const std::uint32_t cell : through) {
-      slot_rank[slot_end[cell]] = rank;
-      slots[slot_end[cell]++] = s;
-    }
+    for (const std::uint32_t cell : through) slot_rank[slot_end[cell]++] = rank;
   }
   return kept;
 }
