@@ -148,7 +148,9 @@ class FloodFill {
 
   /// Whether the leaf of node m is joined to `start` by leaves the flood from x admits while
   /// its best is m: in the band, sharing a correspondence with `start`, and no farther from x
-  /// than m. The walk goes to the admitted leaf nearest m first.
+  /// than m. Any chain of such leaves proves it: first a descent that steps to a neighbour
+  /// nearer m each time (no queue, no marks, and the admission test only for a step that would
+  /// improve), then, where it stalls, a walk to the admitted leaf nearest m first.
   template <class InBand>
   bool reaches(std::uint32_t start, const Vec<2>& x, std::uint32_t m, InBand in_band) {
     const std::uint32_t goal = graph_.leaf_of[m];
@@ -160,6 +162,22 @@ class FloodFill {
       return in_band(b, leaves_[b]) && shares(b) && min_dist2<2>(x, boxes_[b]) <= reach2;
     };
     if (!admitted(goal)) return false;
+    // Distances to m fall strictly at each step, so the descent ends, at the goal (distance 0)
+    // or where no admitted neighbour is nearer.
+    for (std::uint32_t a = start;;) {
+      double nearest = min_dist2<2>(y, boxes_[a]);
+      std::uint32_t next = a;
+      for (const auto& nb : s_.adjacency.neighbours_of(a)) {
+        const double d2 = min_dist2<2>(y, boxes_[nb.leaf]);
+        if (d2 < nearest && admitted(nb.leaf)) {
+          nearest = d2;
+          next = nb.leaf;
+        }
+      }
+      if (next == goal) return true;
+      if (next == a) break;
+      a = next;
+    }
     while (!queue_.empty()) {
       const std::uint32_t a = queue_.top().leaf;
       queue_.pop();
