@@ -5,7 +5,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -16,6 +15,7 @@
 #include "core/field.h"
 #include "core/nearest_candidates.h"
 #include "core/predicates.h"
+#include "core/root.h"
 
 namespace cdf {
 
@@ -40,18 +40,6 @@ struct RefineOptions {
   /// Called about every 65,536 splits with the current leaf count.
   std::function<void(std::size_t)> progress;
 };
-
-/// The largest absolute coordinate of the root's corners.
-template <int D>
-double magnitude(const Cube<D>& root) {
-  return root.lo.cwiseAbs().cwiseMax((root.lo.array() + root.side).abs().matrix()).maxCoeff();
-}
-
-/// The finest leaf doubles resolve at coordinates of this magnitude: 4,096 times their spacing
-/// there. Finer leaves round to boxes of no width, or to boxes their subsamples cannot split.
-inline double finest_leaf_at(double magnitude) {
-  return 4096 * std::ldexp(magnitude, -52);
-}
 
 /// Checks the options against the root and the tree's limits. `root_magnitude` is the root's
 /// magnitude().

@@ -1,9 +1,11 @@
 /// @file
 /// The default root: the smallest cube around the points' bounding box, grown by 10% and by the
 /// largest distance level, so that every level within reach of the points lies inside it; and
-/// the scales a root must keep for its squared distances to stay normal doubles.
+/// the scales a root must keep: squared distances that stay normal doubles, leaves its
+/// coordinates resolve.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "core/point_set.h"
@@ -30,6 +32,18 @@ inline constexpr double smallest_leaf = 1e-150;
 /// @throw InputError for a root side above largest_root_side or a finest leaf below
 ///        smallest_leaf, naming `what` sets the finest leaf
 void require_normal_squares(double root_side, double finest_leaf, const std::string& what);
+
+/// The largest absolute coordinate of the root's corners.
+template <int D>
+double magnitude(const Cube<D>& root) {
+  return root.lo.cwiseAbs().cwiseMax((root.lo.array() + root.side).abs().matrix()).maxCoeff();
+}
+
+/// The finest leaf doubles resolve at coordinates of this magnitude: 4,096 times their spacing
+/// there. Finer leaves round to boxes of no width, or to boxes their subsamples cannot split.
+inline double finest_leaf_at(double magnitude) {
+  return 4096 * std::ldexp(magnitude, -52);
+}
 
 /// Parses `X0,Y0[,Z0],SIDE`.
 /// @throw InputError for the wrong count, a non-finite value or a side that is not positive
