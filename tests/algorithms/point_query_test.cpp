@@ -13,6 +13,19 @@ template <class T>
 class PointQueryTest : public ::testing::Test {};
 TYPED_TEST_SUITE(PointQueryTest, BothDims);
 
+/// The query's answer at x is brute force's: the least squared distance and all its ties.
+template <int D>
+void expect_brute_force_answer(const PointSet<D>& pts, const Cube<D>& root, const Vec<D>& x) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : pts.coords()) best = std::min(best, dist2(p, x));
+  std::vector<PointId> ties;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (dist2(pts[PointId(k)], x) == best) ties.push_back(PointId(k));
+  const Closest c = query_point<D>(pts, root, x);
+  ASSERT_EQ(c.dist2, best) << x.transpose();
+  ASSERT_EQ(c.points, ties) << x.transpose();
+}
+
 TYPED_TEST(PointQueryTest, AnswersEqualBruteForceEvenOnDenseSpheres) {
   constexpr int D = TypeParam::value;
   // A dense sphere is where refining everywhere to short lists explodes; along one path it
@@ -24,14 +37,8 @@ TYPED_TEST(PointQueryTest, AnswersEqualBruteForceEvenOnDenseSpheres) {
       Vec<D> x;
       for (int i = 0; i < D; ++i) x[i] = u(rng);
       if (q == 0) x = Vec<D>::Constant(0.5);  // the centre: every sphere point ties
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& p : pts.coords()) best = std::min(best, dist2(p, x));
-      std::vector<PointId> ties;
-      for (std::size_t k = 0; k < pts.size(); ++k)
-        if (dist2(pts[PointId(k)], x) == best) ties.push_back(PointId(k));
-      const Closest c = query_point<D>(pts, {Vec<D>::Constant(-0.25), 1.5}, x);
-      ASSERT_EQ(c.dist2, best);
-      ASSERT_EQ(c.points, ties);
+      expect_brute_force_answer(pts, {Vec<D>::Constant(-0.25), 1.5}, x);
+      if (::testing::Test::HasFatalFailure()) return;
     }
   }
 }
@@ -50,14 +57,8 @@ TYPED_TEST(PointQueryTest, AnswersFarFromTheOriginAreExact) {
   for (int q = 0; q < 20; ++q) {
     Vec<D> x = far;
     for (int i = 0; i < D; ++i) x[i] += u(rng);
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& p : pts.coords()) best = std::min(best, dist2(p, x));
-    std::vector<PointId> ties;
-    for (std::size_t k = 0; k < pts.size(); ++k)
-      if (dist2(pts[PointId(k)], x) == best) ties.push_back(PointId(k));
-    const Closest c = query_point<D>(pts, {far - Vec<D>::Constant(0.25), 1.5}, x);
-    ASSERT_EQ(c.dist2, best);
-    ASSERT_EQ(c.points, ties);
+    expect_brute_force_answer(pts, {far - Vec<D>::Constant(0.25), 1.5}, x);
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 

@@ -111,6 +111,17 @@ TEST(VoronoiMesh, RefusesBadInput) {
   EXPECT_THROW(mesh_voronoi(line, missing), InputError);
 }
 
+/// The signed area the triangles cover.
+double area_of(const std::vector<Vec<2>>& sites,
+               const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  double area = 0;
+  for (const auto& t : triangles) {
+    const Vec<2>&a = sites[t[0]], &b = sites[t[1]], &c = sites[t[2]];
+    area += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
+  }
+  return area;
+}
+
 /// The hole properties: every boundary segment an edge, no triangle inside a hole (right of the
 /// boundary), and the triangles tiling the rest of the hull.
 void expect_holes_kept(const VoronoiInput& input, const VoronoiMesh& mesh, double hole_area) {
@@ -129,23 +140,13 @@ void expect_holes_kept(const VoronoiInput& input, const VoronoiMesh& mesh, doubl
           << e[0] << "-" << e[1] << " crosses " << s[0] << "-" << s[1];
     }
   }
-  double area = 0;
-  for (const auto& t : mesh.triangles) {
-    const Vec<2>&a = input.sites[t[0]], &b = input.sites[t[1]], &c = input.sites[t[2]];
-    area += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
-    // A triangle on a segment lies on its left, the domain side.
+  // A triangle on a segment lies on its left, the domain side.
+  for (const auto& t : mesh.triangles)
     for (const auto& s : input.segments)
       for (int i = 0; i < 3; ++i)
         if (t[i] == s[1] && t[(i + 1) % 3] == s[0]) ADD_FAILURE() << "triangle in a hole";
-  }
-  std::vector<Vec<2>> hull_of(input.sites);
-  const auto all = mesh_voronoi(hull_of, {});
-  double hull = 0;
-  for (const auto& t : all.triangles) {
-    const Vec<2>&a = input.sites[t[0]], &b = input.sites[t[1]], &c = input.sites[t[2]];
-    hull += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
-  }
-  EXPECT_NEAR(area, hull - hole_area, 1e-9 * hull);
+  const double hull = area_of(input.sites, mesh_voronoi(input.sites, {}).triangles);
+  EXPECT_NEAR(area_of(input.sites, mesh.triangles), hull - hole_area, 1e-9 * hull);
 }
 
 double ring_area(const std::vector<Vec<2>>& sites, const std::vector<BoundarySegment>& ring) {
@@ -183,16 +184,6 @@ VoronoiInput hexagon_hole(unsigned seed, double margin) {
     if ((x - Vec<2>(0.5, 0.5)).norm() > 0.25 + margin) sites.push_back(x);
   }
   return with_boundary(sites, poly);
-}
-
-double area_of(const std::vector<Vec<2>>& sites,
-               const std::vector<std::array<std::uint32_t, 3>>& triangles) {
-  double area = 0;
-  for (const auto& t : triangles) {
-    const Vec<2>&a = sites[t[0]], &b = sites[t[1]], &c = sites[t[2]];
-    area += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) / 2;
-  }
-  return area;
 }
 
 TEST(VoronoiMesh, KeepsRandomPolygonalHoles) {
