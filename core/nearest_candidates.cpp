@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -52,20 +53,35 @@ struct Rival {
   }
 };
 
-/// Writes to `out`, in order, the points of `in` no rival beats, and returns how many; `out`
-/// may be `in.data()`. `seen(p, to_p)` is called for every point read, with its corner distances.
+/// Writes to `out`, in order, the points of `in` that `rival` does not beat, and their corner
+/// distances to `kept_to`; returns how many. `out` may be `in.data()`. `seen(p, to_p)` is
+/// called for every point read, with its corner distances.
 template <int D, class Seen>
 std::size_t keep_unbeaten(const PointSet<D>& points, const Box<D>& box, std::span<const PointId> in,
-                          PointId* out, std::span<const Rival<D>> rivals, Seen&& seen) {
+                          PointId* out, CornerValues<D>* kept_to, const Rival<D>& rival,
+                          Seen&& seen) {
   std::size_t kept = 0;
   for (const PointId p : in) {
     const CornerValues<D> to_p = corner_dist2<D>(points[p], box);
     seen(p, to_p);
-    bool beaten = false;
-    for (const Rival<D>& r : rivals) beaten |= r.beats(to_p);
     // Branch-free: whether a point stays is unpredictable. out[kept] is at or before the
     // point read, so an in-place narrowing overwrites only points already read.
     out[kept] = p;
+    kept_to[kept] = to_p;
+    kept += !rival.beats(to_p);
+  }
+  return kept;
+}
+
+/// The same against several rivals, in place, for points whose corner distances `to` are known.
+template <int D>
+std::size_t keep_unbeaten(PointId* list, const CornerValues<D>* to, std::size_t count,
+                          std::span<const Rival<D>> rivals) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    bool beaten = false;
+    for (const Rival<D>& r : rivals) beaten |= r.beats(to[i]);
+    list[kept] = list[i];
     kept += !beaten;
   }
   return kept;
@@ -123,9 +139,12 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
   // The first pass, against q alone, also finds the points nearest each corner: those are
   // nearest somewhere, so they are kept, and each may be nearer everywhere than points q is not
   // (on a sphere's (e') field this drops another third).
+  // The corner distances of the points it keeps serve the second pass.
+  thread_local std::vector<CornerValues<D>> kept_to;
+  if (kept_to.size() < in.size()) kept_to.resize(std::bit_ceil(in.size()));
   const Rival<D> first = Rival<D>::of(points[q], box);
   CornerNearest<D> corners(q);
-  const std::size_t count = keep_unbeaten<D>(points, box, in, out, {&first, 1}, corners);
+  const std::size_t count = keep_unbeaten<D>(points, box, in, out, kept_to.data(), first, corners);
   if (count <= 2) return count;
   constexpr int corner_count = Dim<D>::children;
   std::array<PointId, corner_count> nearest = corners.nearest();
@@ -136,8 +155,7 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
     if (nearest[k] != q && (k == 0 || nearest[k] != nearest[k - 1]))
       rivals[distinct++] = Rival<D>::of(points[nearest[k]], box);
   if (distinct == 0) return count;
-  return keep_unbeaten<D>(points, box, {out, count}, out, {rivals.data(), distinct},
-                          [](PointId, const CornerValues<D>&) {});
+  return keep_unbeaten<D>(out, kept_to.data(), count, {rivals.data(), distinct});
 }
 
 template <int D>
