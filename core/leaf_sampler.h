@@ -31,7 +31,7 @@ class LeafSampler {
   double sub_min2(int s) const { return sub_min2_[s]; }
   /// The largest corner value of sub-box s: attained, so a lower bound of its true maximum.
   double sub_corner_max2(int s) const { return sub_max2_[s]; }
-  bool crosses(int s, double d2) const { return sub_min2(s) <= d2 && d2 <= sub_corner_max2(s); }
+  bool crosses(int s, double d2) const { return (sub_min2(s) <= d2) & (d2 <= sub_corner_max2(s)); }
   Vec<D> sub_midpoint(int s) const;
   /// The mean of the midpoints of the sub-boxes at positions i, given as the sum over them of
   /// 2 i + 1 per axis, and their number. Exact and then correctly rounded (Tree::sub_coord):

@@ -103,6 +103,7 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
   std::vector<std::uint32_t> first_of_leaf(adjacency.size() + 1, 0);
   std::vector<double> levels2;
   for (double d : levels) levels2.push_back(d * d);
+  std::vector<int> crossing(sampler.sub_count());
   for (std::uint32_t leaf = 0; leaf < adjacency.size(); ++leaf) {
     first_of_leaf[leaf] = static_cast<std::uint32_t>(out.size());
     const NodeId id = adjacency.leaf(leaf);
@@ -114,11 +115,17 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
       std::array<std::uint64_t, D> odd_sum{};  // per axis, 2 i + 1 summed over positions i
       std::uint64_t holding = 0;
       sides.add_node();
+      // The sub-boxes the level crosses, gathered branch-free: which ones is unpredictable.
+      std::size_t count = 0;
       for (int sub = 0; sub < sampler.sub_count(); ++sub) {
-        if (!sampler.crosses(sub, *k)) continue;
-        for (int i = 0; i < D; ++i) odd_sum[i] += 2 * std::uint64_t(sampler.sub_index(sub)[i]) + 1;
+        crossing[count] = sub;
+        count += sampler.crosses(sub, *k);
+      }
+      for (std::size_t c = 0; c < count; ++c) {
+        const std::array<int, D>& at = sampler.sub_index(crossing[c]);
+        for (int i = 0; i < D; ++i) odd_sum[i] += 2 * std::uint64_t(at[i]) + 1;
         ++holding;
-        sides.mark(sampler.sub_index(sub));
+        sides.mark(at);
       }
       if (holding == 0) {
         sides.drop_last();

@@ -107,21 +107,24 @@ class PointGrid {
   /// enough(reach) holds for the distance `reach` below which every point has been considered.
   template <class Consider, class Enough>
   void search_rings(const Vec<2>& q, Consider& consider, Enough&& enough) const {
-    const auto visit = [&](int x, int y) {
-      const std::size_t cell = cells_.index(x, y);
-      for (std::uint32_t i = begin_[cell]; i < begin_[cell + 1]; ++i) consider(ids_[i]);
-      for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
+    // Cells x0 to x1 of row y: their indexed points are contiguous, so one loop reads them
+    // (a loop per cell would end unpredictably in each).
+    const auto visit = [&](int x0, int x1, int y) {
+      const std::size_t first = cells_.index(x0, y), last = cells_.index(x1, y);
+      for (std::uint32_t i = begin_[first]; i < begin_[last + 1]; ++i) consider(ids_[i]);
+      if (added_.empty()) return;
+      for (std::size_t cell = first; cell <= last; ++cell)
+        for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
     };
     const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
     for (int r = 0;; ++r) {
       // Ring r: its top and bottom rows whole, between them its two end cells.
       for (int y = std::max(0, cy - r); y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
         if (y == cy - r || y == cy + r) {
-          for (int x = std::max(0, cx - r); x <= std::min(cells_.count(0) - 1, cx + r); ++x)
-            visit(x, y);
+          visit(std::max(0, cx - r), std::min(cells_.count(0) - 1, cx + r), y);
         } else {
-          if (cx - r >= 0) visit(cx - r, y);
-          if (cx + r < cells_.count(0)) visit(cx + r, y);
+          if (cx - r >= 0) visit(cx - r, cx - r, y);
+          if (cx + r < cells_.count(0)) visit(cx + r, cx + r, y);
         }
       }
       const double reach = unvisited_distance(q, cx, cy, r);

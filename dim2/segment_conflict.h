@@ -16,12 +16,13 @@ inline bool within_box(const Vec<2>& p, const Vec<2>& a, const Vec<2>& b) {
          std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
 }
 
-/// Disjoint boxes decide most pairs without a predicate.
+/// Disjoint boxes decide most pairs without a predicate. One branch, not four: which of the
+/// comparisons fails is unpredictable.
 inline bool boxes_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const Vec<2>& d) {
-  return std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
-         std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
-         std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
-         std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
+  return (std::max(a.x(), b.x()) >= std::min(c.x(), d.x())) &
+         (std::max(c.x(), d.x()) >= std::min(a.x(), b.x())) &
+         (std::max(a.y(), b.y()) >= std::min(c.y(), d.y())) &
+         (std::max(c.y(), d.y()) >= std::min(a.y(), b.y()));
 }
 
 /// Segments v-p and v-q, distinct but sharing the end v, overlap when collinear and pointing
@@ -29,7 +30,8 @@ inline bool boxes_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const 
 /// and the exact turn of a collinear triple takes the slow exact stage.
 inline bool overlap_from_shared_end(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
   const auto sign = [](double x) { return (x > 0) - (x < 0); };
-  return sign(p.x() - v.x()) == sign(q.x() - v.x()) && sign(p.y() - v.y()) == sign(q.y() - v.y()) &&
+  return ((sign(p.x() - v.x()) == sign(q.x() - v.x())) &
+          (sign(p.y() - v.y()) == sign(q.y() - v.y()))) &&
          orient(v, p, q) == 0;
 }
 
