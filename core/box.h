@@ -5,6 +5,10 @@
 
 #include <algorithm>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "core/types.h"
 
 namespace cdf {
@@ -43,15 +47,26 @@ struct Cube {
   double side;
 };
 
+/// The larger of a and b (b if they are equal) by one max instruction. With std::max the
+/// compiler branches around the product of a clamped distance, unpredictably where a search
+/// visits the boxes about a point; the values are the same.
+inline double larger(double a, double b) {
+#ifdef __SSE2__
+  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(a), _mm_set_sd(b)));
+#else
+  return a > b ? a : b;
+#endif
+}
+
 /// Squared distance from p to the nearest point of [lo, hi] along one axis.
 inline double axis_min_dist2(double p, double lo, double hi) {
-  const double d = std::max({lo - p, 0.0, p - hi});
+  const double d = larger(larger(lo - p, p - hi), 0.0);
   return d * d;
 }
 
 /// Squared distance from p to the farther end of [lo, hi] along one axis.
 inline double axis_max_dist2(double p, double lo, double hi) {
-  const double d = std::max(p - lo, hi - p);
+  const double d = larger(p - lo, hi - p);
   return d * d;
 }
 
@@ -86,7 +101,7 @@ template <int D>
 double box_dist2(const Box<D>& a, const Box<D>& b) {
   double s = 0;
   for (int i = 0; i < D; ++i) {
-    const double d = std::max({a.lo[i] - b.hi[i], 0.0, b.lo[i] - a.hi[i]});
+    const double d = larger(larger(a.lo[i] - b.hi[i], b.lo[i] - a.hi[i]), 0.0);
     s += d * d;
   }
   return s;

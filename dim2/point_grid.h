@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -72,12 +73,21 @@ class PointGrid {
   /// The point nearest q, lowest id among ties, as (squared distance, id); (HUGE_VAL, none)
   /// for an empty grid. Without the k-list's bookkeeping: one comparison per point.
   Hit nearest(const Vec<2>& q) const {
-    Hit best{HUGE_VAL, none};
-    const auto consider = [&](std::uint32_t id) {
-      best = std::min(best, {dist2<2>(q, xy_[id]), id});
+    // (squared distance, id) as one integer: a squared distance is never negative, so its bits
+    // order as it does, and comparing integers compiles to a select, where comparing the pair
+    // would be an unpredictable branch (a GNU extension; Debian's compilers have it).
+    __extension__ using Key = unsigned __int128;
+    const auto key = [](double d2, std::uint32_t id) {
+      return Key{std::bit_cast<std::uint64_t>(d2)} << 32 | id;
     };
-    search_rings(q, consider, [&](double reach) { return best.first < reach * reach; });
-    return best;
+    Key best = key(HUGE_VAL, none);
+    const auto consider = [&](std::uint32_t id) {
+      const Key k = key(dist2<2>(q, xy_[id]), id);
+      best = k < best ? k : best;
+    };
+    const auto best_d2 = [&] { return std::bit_cast<double>(std::uint64_t(best >> 32)); };
+    search_rings(q, consider, [&](double reach) { return best_d2() < reach * reach; });
+    return {best_d2(), std::uint32_t(best)};
   }
 
   static constexpr std::uint32_t none = UINT32_MAX;
