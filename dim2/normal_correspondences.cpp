@@ -165,13 +165,29 @@ class FloodFill {
     // Distances to m fall strictly at each step, so the descent ends, at the goal (distance 0)
     // or where no admitted neighbour is nearer.
     for (std::uint32_t a = start;;) {
-      double nearest = min_dist2<2>(y, boxes_[a]);
-      std::uint32_t next = a;
-      for (const auto& nb : s_.adjacency.neighbours_of(a)) {
+      const double here = min_dist2<2>(y, boxes_[a]);
+      const auto around = s_.adjacency.neighbours_of(a);
+      // The neighbour nearest m, found by selects (which one it is is unpredictable), is the
+      // step whenever it is admitted; only when it is not are the others tried, in order.
+      double least = HUGE_VAL;
+      std::uint32_t nearest_leaf = a;
+      for (const auto& nb : around) {
         const double d2 = min_dist2<2>(y, boxes_[nb.leaf]);
-        if (d2 < nearest && admitted(nb.leaf)) {
-          nearest = d2;
-          next = nb.leaf;
+        const bool nearer = d2 < least;
+        least = nearer ? d2 : least;
+        nearest_leaf = nearer ? nb.leaf : nearest_leaf;
+      }
+      std::uint32_t next = a;
+      if (least < here && admitted(nearest_leaf)) {
+        next = nearest_leaf;
+      } else {
+        double nearest = here;
+        for (const auto& nb : around) {
+          const double d2 = min_dist2<2>(y, boxes_[nb.leaf]);
+          if (d2 < nearest && admitted(nb.leaf)) {
+            nearest = d2;
+            next = nb.leaf;
+          }
         }
       }
       if (next == goal) return true;
