@@ -158,20 +158,19 @@ class EdgeSearch {
 /// The triangles a boundary segment that is no Delaunay edge passes through: each has an edge
 /// the segment meets other than at a shared end.
 std::vector<bool> passed_by_missing(
-    std::span<const Vec<2>> xy,
+    const PointSet<2>& points,
     const std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>>& sides,
     std::span<const BoundarySegment> segments, std::size_t triangle_count) {
+  const std::span<const Vec<2>> xy = points.coords();
   std::vector<bool> passed(triangle_count, false);
   std::vector<std::uint32_t> missing;
   for (std::uint32_t i = 0; i < segments.size(); ++i)
     if (!sides.contains(key(segments[i][0], segments[i][1]))) missing.push_back(i);
   if (missing.empty()) return passed;
-  Box<2> bounds{xy.front(), xy.front()};
   double length = 0;
-  for (const Vec<2>& p : xy) bounds = {bounds.lo.cwiseMin(p), bounds.hi.cwiseMax(p)};
   for (const std::uint32_t i : missing)
     length += (xy[segments[i][1]] - xy[segments[i][0]]).norm() / double(missing.size());
-  EdgeGrid grid(bounds, length, missing.size());
+  EdgeGrid grid(points.bounds(), length, missing.size());
   for (const std::uint32_t i : missing) grid.insert(i, xy[segments[i][0]], xy[segments[i][1]]);
   for (const auto& [k, two] : sides) {
     const Vec<2>&p = xy[k >> 32], &q = xy[k & 0xffffffffu];
@@ -189,7 +188,7 @@ std::vector<bool> passed_by_missing(
 /// triangle reached from them without crossing one. Where a segment is no Delaunay edge (a
 /// site too near it), no edge stops the flood: the triangles it passes through are marked when
 /// reached but lead no further, so the flood stays on the hole's side of it.
-std::vector<bool> in_holes(std::span<const Vec<2>> xy,
+std::vector<bool> in_holes(const PointSet<2>& points,
                            std::span<const std::array<std::uint32_t, 3>> triangles,
                            std::span<const BoundarySegment> segments) {
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> sides;
@@ -202,7 +201,7 @@ std::vector<bool> in_holes(std::span<const Vec<2>> xy,
       if (!fresh) it->second[1] = t;
     }
   }
-  const std::vector<bool> stops = passed_by_missing(xy, sides, segments, triangles.size());
+  const std::vector<bool> stops = passed_by_missing(points, sides, segments, triangles.size());
   std::unordered_set<std::uint64_t> boundary;
   for (const auto& s : segments) boundary.insert(key(s[0], s[1]));
   std::vector<bool> hole(triangles.size(), false);
@@ -337,7 +336,7 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
     for (const auto& d : faces.diagonals) edges.push_back(key(d[0], d[1]));
     triangles = std::move(faces.triangles);
   } else {
-    const std::vector<bool> hole = in_holes(points->coords(), faces.triangles, segments);
+    const std::vector<bool> hole = in_holes(*points, faces.triangles, segments);
     for (std::size_t t = 0; t < faces.triangles.size(); ++t) {
       const auto& v = faces.triangles[t];
       if (!is_site(v[0]) || !is_site(v[1]) || !is_site(v[2])) continue;

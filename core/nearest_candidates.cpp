@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cassert>
 #include <cmath>
+#include <memory>
 
 namespace cdf {
 
@@ -139,12 +139,20 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
   // The first pass, against q alone, also finds the points nearest each corner: those are
   // nearest somewhere, so they are kept, and each may be nearer everywhere than points q is not
   // (on a sphere's (e') field this drops another third).
-  // The corner distances of the points it keeps serve the second pass.
-  thread_local std::vector<CornerValues<D>> kept_to;
-  if (kept_to.size() < in.size()) kept_to.resize(std::bit_ceil(in.size()));
+  // The corner distances of the points it keeps serve the second pass. Their buffer is reused
+  // across calls, but for the few long lists near the root: those get one of their own, so
+  // that no thread holds a buffer the size of the point set.
+  constexpr std::size_t reused_length = 4096;
+  thread_local std::vector<CornerValues<D>> reused(reused_length);
+  std::unique_ptr<CornerValues<D>[]> own;
+  CornerValues<D>* kept_to = reused.data();
+  if (in.size() > reused_length) {
+    own = std::make_unique_for_overwrite<CornerValues<D>[]>(in.size());
+    kept_to = own.get();
+  }
   const Rival<D> first = Rival<D>::of(points[q], box);
   CornerNearest<D> corners(q);
-  const std::size_t count = keep_unbeaten<D>(points, box, in, out, kept_to.data(), first, corners);
+  const std::size_t count = keep_unbeaten<D>(points, box, in, out, kept_to, first, corners);
   if (count <= 2) return count;
   constexpr int corner_count = Dim<D>::children;
   std::array<PointId, corner_count> nearest = corners.nearest();
@@ -155,7 +163,7 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
     if (nearest[k] != q && (k == 0 || nearest[k] != nearest[k - 1]))
       rivals[distinct++] = Rival<D>::of(points[nearest[k]], box);
   if (distinct == 0) return count;
-  return keep_unbeaten<D>(out, kept_to.data(), count, {rivals.data(), distinct});
+  return keep_unbeaten<D>(out, kept_to, count, {rivals.data(), distinct});
 }
 
 template <int D>

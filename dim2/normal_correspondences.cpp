@@ -148,9 +148,9 @@ class FloodFill {
 
   /// Whether the leaf of node m is joined to `start` by leaves the flood from x admits while
   /// its best is m: in the band, sharing a correspondence with `start`, and no farther from x
-  /// than m. Any chain of such leaves proves it: first a descent that steps to a neighbour
-  /// nearer m each time (no queue, no marks, and the admission test only for a step that would
-  /// improve), then, where it stalls, a walk to the admitted leaf nearest m first.
+  /// than m. Any chain of such leaves proves it: first a descent that steps to the neighbour
+  /// nearest m each time (no queue, no marks, and the admission test only for that step), then,
+  /// where it stalls, a walk to the admitted leaf nearest m first.
   template <class InBand>
   bool reaches(std::uint32_t start, const Vec<2>& x, std::uint32_t m, InBand in_band) {
     const std::uint32_t goal = graph_.leaf_of[m];
@@ -162,36 +162,20 @@ class FloodFill {
       return in_band(b, leaves_[b]) && shares(b) && min_dist2<2>(x, boxes_[b]) <= reach2;
     };
     if (!admitted(goal)) return false;
-    // Distances to m fall strictly at each step, so the descent ends, at the goal (distance 0)
-    // or where no admitted neighbour is nearer.
+    // Each step goes to the neighbour nearest m, found by selects (which one it is is
+    // unpredictable), if it is admitted and nearer m: distances to m fall strictly, so the
+    // descent ends, at the goal (distance 0) or where that neighbour will not do.
     for (std::uint32_t a = start;;) {
-      const double here = min_dist2<2>(y, boxes_[a]);
-      const auto around = s_.adjacency.neighbours_of(a);
-      // The neighbour nearest m, found by selects (which one it is is unpredictable), is the
-      // step whenever it is admitted; only when it is not are the others tried, in order.
       double least = HUGE_VAL;
-      std::uint32_t nearest_leaf = a;
-      for (const auto& nb : around) {
+      std::uint32_t next = a;
+      for (const auto& nb : s_.adjacency.neighbours_of(a)) {
         const double d2 = min_dist2<2>(y, boxes_[nb.leaf]);
         const bool nearer = d2 < least;
         least = nearer ? d2 : least;
-        nearest_leaf = nearer ? nb.leaf : nearest_leaf;
+        next = nearer ? nb.leaf : next;
       }
-      std::uint32_t next = a;
-      if (least < here && admitted(nearest_leaf)) {
-        next = nearest_leaf;
-      } else {
-        double nearest = here;
-        for (const auto& nb : around) {
-          const double d2 = min_dist2<2>(y, boxes_[nb.leaf]);
-          if (d2 < nearest && admitted(nb.leaf)) {
-            nearest = d2;
-            next = nb.leaf;
-          }
-        }
-      }
+      if (!(least < min_dist2<2>(y, boxes_[a])) || !admitted(next)) break;
       if (next == goal) return true;
-      if (next == a) break;
       a = next;
     }
     while (!queue_.empty()) {
