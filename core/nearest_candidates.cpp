@@ -6,6 +6,10 @@
 #include <cmath>
 #include <memory>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace cdf {
 
 namespace {
@@ -87,6 +91,21 @@ std::size_t keep_unbeaten(PointId* list, const CornerValues<D>* to, std::size_t 
   return kept;
 }
 
+/// Per lane, `then` where a < b and `otherwise` elsewhere, by a mask: Eigen's select branches
+/// per lane, and which point is nearer a corner is unpredictable.
+inline Eigen::Array2d where_less(const Eigen::Array2d& a, const Eigen::Array2d& b,
+                                 const Eigen::Array2d& then, const Eigen::Array2d& otherwise) {
+#ifdef __SSE2__
+  const __m128d less = _mm_cmplt_pd(_mm_loadu_pd(a.data()), _mm_loadu_pd(b.data()));
+  Eigen::Array2d chosen;
+  _mm_storeu_pd(chosen.data(), _mm_or_pd(_mm_and_pd(less, _mm_loadu_pd(then.data())),
+                                         _mm_andnot_pd(less, _mm_loadu_pd(otherwise.data()))));
+  return chosen;
+#else
+  return (a < b).select(then, otherwise);
+#endif
+}
+
 /// The points seen nearest each corner, in corner order; ties go to the first seen.
 template <int D>
 class CornerNearest {
@@ -100,7 +119,7 @@ class CornerNearest {
   void operator()(PointId p, const CornerValues<D>& to_p) {
     const Eigen::Array2d id = Eigen::Array2d::Constant(double(index(p)));
     for (std::size_t j = 0; j < pairs; ++j) {
-      which_[j] = (to_p[j] < best_[j]).select(id, which_[j]);
+      which_[j] = where_less(to_p[j], best_[j], id, which_[j]);
       best_[j] = best_[j].min(to_p[j]);
     }
   }
