@@ -192,11 +192,21 @@ void LeafSampler<D>::axis_terms(const Vec<D>& x, CornerAxes& corner_axis, SubAxe
   // The squared distances are sums over axes, so each axis is computed once per edge.
   for (int i = 0; i < D; ++i) {
     const double* e = edges_[i].data();
-    for (int t = 0; t <= parts; ++t) {
-      const double d = e[t] - x[i];
-      corner_axis[i][t] = d * d;
+    if constexpr (N > 0) {
+      // The same values as fixed-size arrays, which vectorise: e[t] - x is the offset of the
+      // sub-range's lower end and, negated exactly, x - e[t] that of the upper end of the last.
+      using Edges = Eigen::Array<double, N + 1, 1>;
+      const Edges d = Eigen::Map<const Edges>(e) - x[i];
+      Eigen::Map<Edges>(corner_axis[i].data()) = d.square();
+      Eigen::Map<Eigen::Array<double, N, 1>>(sub_axis[i].data()) =
+          d.template head<N>().max(-d.template tail<N>()).max(0.0).square();
+    } else {
+      for (int t = 0; t <= parts; ++t) {
+        const double d = e[t] - x[i];
+        corner_axis[i][t] = d * d;
+      }
+      for (int t = 0; t < parts; ++t) sub_axis[i][t] = axis_min_dist2(x[i], e[t], e[t + 1]);
     }
-    for (int t = 0; t < parts; ++t) sub_axis[i][t] = axis_min_dist2(x[i], e[t], e[t + 1]);
   }
 }
 
