@@ -25,14 +25,23 @@ inline bool boxes_meet(const Vec<2>& a, const Vec<2>& b, const Vec<2>& c, const 
          (std::max(c.y(), d.y()) >= std::min(a.y(), b.y()));
 }
 
+/// The signs of the direction from p to q along both axes, as four bits: above zero along x and
+/// y, then below zero along x and y. Segments that overlap from a shared end head the same way.
+inline int heading(const Vec<2>& p, const Vec<2>& q) {
+  return int(q.x() > p.x()) | int(q.y() > p.y()) << 1 | int(q.x() < p.x()) << 2 |
+         int(q.y() < p.y()) << 3;
+}
+
+/// The heading of the opposite direction.
+inline int reversed(int heading) {
+  return (heading & 3) << 2 | heading >> 2;
+}
+
 /// Segments v-p and v-q, distinct but sharing the end v, overlap when collinear and pointing
 /// the same way. The sign test comes first: on pixel-grid input many such triples are collinear,
 /// and the exact turn of a collinear triple takes the slow exact stage.
 inline bool overlap_from_shared_end(const Vec<2>& v, const Vec<2>& p, const Vec<2>& q) {
-  const auto sign = [](double x) { return (x > 0) - (x < 0); };
-  return ((sign(p.x() - v.x()) == sign(q.x() - v.x())) &
-          (sign(p.y() - v.y()) == sign(q.y() - v.y()))) &&
-         orient(v, p, q) == 0;
+  return heading(v, p) == heading(v, q) && orient(v, p, q) == 0;
 }
 
 /// Segments a-b and c-d with four distinct ends meet anywhere.
@@ -54,10 +63,24 @@ struct Segment {
   Vec<2> a, b;
   std::uint32_t u, v;
 
-  bool conflicts(const Segment& t) const {
-    if (!boxes_meet(a, b, t.a, t.b)) return false;
-    if (u == t.u || u == t.v) return overlap_from_shared_end(a, b, u == t.u ? t.b : t.a);
-    if (v == t.u || v == t.v) return overlap_from_shared_end(b, a, v == t.u ? t.b : t.a);
+  bool conflicts(const Segment& t) const { return conflicts(t, heading(a, b), heading(t.a, t.b)); }
+
+  /// The same, given the headings from a to b of this segment and of t. Most pairs a search
+  /// tests are apart, or share an end (neighbours in a mesh) and head different ways from it;
+  /// which of those a pair is, is unpredictable, so both are decided with one branch, rarely
+  /// taken, before any predicate.
+  bool conflicts(const Segment& t, int mine, int theirs) const {
+    const bool at_u = (u == t.u) | (u == t.v), shared = at_u | (v == t.u) | (v == t.v);
+    // Both headings from the shared end: reversed where it is an end b.
+    const bool at_their_a = at_u ? u == t.u : v == t.u;
+    const int flip = -int(at_u != at_their_a);
+    const bool alike = mine == (theirs ^ ((theirs ^ reversed(theirs)) & flip));
+    bool maybe = boxes_meet(a, b, t.a, t.b) & (!shared | alike);
+#ifdef __GNUC__
+    asm("" : "+r"(maybe));  // one value: else GCC branches on each part, unpredictably
+#endif
+    if (!maybe) return false;
+    if (shared) return orient(at_u ? a : b, at_u ? b : a, at_their_a ? t.b : t.a) == 0;
     return conflict_without_shared_end(a, b, t.a, t.b);
   }
 };
