@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/leaf_sampler.h"
+#include "core/sorted_search.h"
 
 namespace cdf {
 namespace {
@@ -108,7 +109,8 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
     first_of_leaf[leaf] = static_cast<std::uint32_t>(out.size());
     const NodeId id = adjacency.leaf(leaf);
     const double lo = field.dmin2(id), hi = field.dmax2(id);
-    auto k = std::lower_bound(levels2.begin() + 1, levels2.end(), lo);
+    auto k = levels2.begin() + 1 +
+             std::ptrdiff_t(count_below(std::span<const double>(levels2).subspan(1), lo));
     if (k == levels2.end() || *k > hi) continue;
     sampler.sample(id, nearest.of(leaf));
     for (; k != levels2.end() && *k <= hi; ++k) {

@@ -9,6 +9,7 @@
 
 #include "core/cell_field.h"
 #include "core/point_set.h"
+#include "core/sorted_search.h"
 #include "core/tree.h"
 
 namespace cdf {
@@ -41,8 +42,8 @@ class CrossesLevel {
   }
   template <int D>
   bool operator()(const CellView<D>& c) const {
-    const auto it = std::lower_bound(levels2_.begin(), levels2_.end(), c.bounds.dmin2);
-    return it != levels2_.end() && *it <= c.bounds.dmax2;
+    const std::size_t k = count_below(levels2_, c.bounds.dmin2);
+    return k < levels2_.size() && levels2_[k] <= c.bounds.dmax2;
   }
 
  private:

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "core/sorted_search.h"
 #include "dim2/point_grid.h"
 
 namespace cdf {
@@ -74,9 +75,9 @@ class FloodFill {
       boxes_.push_back(s.field.tree().box(id));
       bounds_.push_back({dmin2, dmax2});
       // dmin2 <= level2[k] exactly for k >= first, level2[k] <= dmax2 for k <= last.
-      const auto first = std::lower_bound(level2.begin(), level2.end(), dmin2) - level2.begin();
-      const auto last = std::upper_bound(level2.begin(), level2.end(), dmax2) - level2.begin() - 1;
-      leaves_.push_back({0, static_cast<std::int32_t>(first), static_cast<std::int32_t>(last)});
+      const std::size_t first = count_below(level2, dmin2), after = count_at_most(level2, dmax2);
+      leaves_.push_back(
+          {0, static_cast<std::int32_t>(first), static_cast<std::int32_t>(after) - 1});
     }
     for (std::uint32_t n = 0; n < graph.size(); ++n) ++node_begin_[graph.leaf_of[n] + 1];
     std::partial_sum(node_begin_.begin(), node_begin_.end(), node_begin_.begin());
