@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,13 @@ class MeshGraph {
   std::uint32_t node_at(std::uint32_t leaf, int level) const {
     return by_leaf_.empty() ? none : by_leaf_[find(key(leaf, level))].node;
   }
+  /// Room for `nodes` nodes in all, so that adding that many neither copies nor rehashes.
+  void reserve(std::size_t nodes) {
+    xy.reserve(nodes);
+    level_of.reserve(nodes);
+    leaf_of.reserve(nodes);
+    if (2 * (nodes + 1) > by_leaf_.size()) rehash(std::bit_ceil(2 * (nodes + 1)));
+  }
   void add_edge(std::uint32_t a, std::uint32_t b, EdgeKind kind) {
     if (a != b) edges.push_back({a, b, kind});
   }
@@ -67,8 +75,10 @@ class MeshGraph {
     while (by_leaf_[i].node != none && by_leaf_[i].key != k) i = (i + 1) & mask;
     return i;
   }
-  void grow() {
-    std::vector<Slot> old(std::max<std::size_t>(64, 2 * by_leaf_.size()));
+  void grow() { rehash(std::max<std::size_t>(64, 2 * by_leaf_.size())); }
+  /// @pre slots is a power of two
+  void rehash(std::size_t slots) {
+    std::vector<Slot> old(slots);
     old.swap(by_leaf_);
     for (const Slot& slot : old)
       if (slot.node != none) by_leaf_[find(slot.key)] = slot;
