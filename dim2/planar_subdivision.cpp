@@ -398,9 +398,11 @@ class Subdivision {
   /// The half-edge after h along its face (the face on h's left).
   std::uint32_t next(std::uint32_t h) const {
     const std::uint32_t v = dest(h);
-    // The half-edge before h's twin around v, cyclically: a select, not a division.
+    // The half-edge before h's twin around v, cyclically: by a mask, where a ternary compiled
+    // to a branch on where the twin stands, which is unpredictable.
     const std::uint32_t at = pos_[h ^ 1];
-    return out_[out_begin_[v] + (at == 0 ? out_count_[v] : at) - 1];
+    const std::uint32_t wrap = -static_cast<std::uint32_t>(at == 0) & out_count_[v];
+    return out_[out_begin_[v] + at + wrap - 1];
   }
 
   /// Calls fn(h) for every half-edge of face f, in order from its lowest.
