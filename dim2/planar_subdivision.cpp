@@ -725,15 +725,22 @@ class Subdivision {
 
   PolygonMesh result() {
     PolygonMesh mesh;
-    std::vector<std::uint32_t> number(xy_.size(), none);
+    // Nodes numbered as live edges first reach them, by selects: whether an end is new is
+    // unpredictable. `reached` is written at `count` for every end, so it has one spare slot.
+    std::vector<std::uint32_t> number(xy_.size(), none), reached(xy_.size() + 1);
+    std::uint32_t count = 0;
     for (std::uint32_t e = 0; e < edges_.size(); ++e) {
       if (!alive_[e]) continue;
       for (const std::uint32_t v : {edges_[e].a, edges_[e].b}) {
-        if (number[v] != none) continue;
-        number[v] = static_cast<std::uint32_t>(mesh.nodes.size());
-        mesh.nodes.push_back(xy_[v]);
-        mesh.levels.push_back(level_[v]);
+        const bool fresh = number[v] == none;
+        number[v] = fresh ? count : number[v];
+        reached[count] = v;
+        count += fresh;
       }
+    }
+    for (std::uint32_t i = 0; i < count; ++i) {
+      mesh.nodes.push_back(xy_[reached[i]]);
+      mesh.levels.push_back(level_[reached[i]]);
     }
     for (std::uint32_t v = 0; v < xy_.size(); ++v)
       if (representative_[v] && number[v] == none) ++repairs_.isolated;
