@@ -144,14 +144,29 @@ OffsetNodes<D> offset_nodes(const Field<D>& field, const LeafAdjacency<D>& adjac
       if (out.level[n] == level) return n;
     return LeafAdjacency<D>::none;
   };
+  // Per leaf, its face neighbours after it, gathered without a branch: which of a leaf's
+  // neighbours they are is unpredictable.
+  std::vector<std::uint32_t> later_faces;
+  std::size_t later_count = 0;
+  std::uint32_t gathered_for = LeafAdjacency<D>::none;
   for (std::uint32_t na = 0; na < out.size(); ++na) {
     const std::uint32_t a = out.leaf[na];
     const Node<D>& node_a = tree.node(adjacency.leaf(a));
-    for (const auto& n : adjacency.neighbours_of(a)) {
-      if (n.contact != Contact::face || n.leaf < a) continue;
-      const std::uint32_t nb = node_at(n.leaf, out.level[na]);
+    if (a != gathered_for) {
+      const auto around = adjacency.neighbours_of(a);
+      if (later_faces.size() < around.size()) later_faces.resize(around.size());
+      later_count = 0;
+      for (const auto& n : around) {
+        later_faces[later_count] = n.leaf;
+        later_count += (n.contact == Contact::face) & (n.leaf > a);
+      }
+      gathered_for = a;
+    }
+    for (std::size_t i = 0; i < later_count; ++i) {
+      const std::uint32_t b = later_faces[i];
+      const std::uint32_t nb = node_at(b, out.level[na]);
       if (nb == LeafAdjacency<D>::none) continue;
-      const Node<D>& node_b = tree.node(adjacency.leaf(n.leaf));
+      const Node<D>& node_b = tree.node(adjacency.leaf(b));
       const std::uint64_t ca = Tree<D>::cells(node_a.level), cb = Tree<D>::cells(node_b.level);
       int axis = 0;
       while (node_a.anchor[axis] + ca != node_b.anchor[axis] &&
