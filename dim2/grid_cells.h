@@ -43,7 +43,10 @@ class GridCells {
   bool visit_segment(const Vec<2>& a, const Vec<2>& b, Fn&& fn) const {
     const Vec<2>& p = a.x() <= b.x() ? a : b;
     const Vec<2>& q = a.x() <= b.x() ? b : a;
-    for (int x = of(p.x(), 0); x <= of(q.x(), 0); ++x) {
+    const int first = of(p.x(), 0), last = of(q.x(), 0);
+    // Within one column (most short segments) its y-range is its ends': no slope to find.
+    if (first == last) return visit_rows(first, std::min(p.y(), q.y()), std::max(p.y(), q.y()), fn);
+    for (int x = first; x <= last; ++x) {
       const auto [ya, yb] =
           ys_within(p, q, std::max(p.x(), start(x, 0)), std::min(q.x(), start(x + 1, 0)));
       if (visit_rows(x, std::min(ya, yb), std::max(ya, yb), fn)) return true;
