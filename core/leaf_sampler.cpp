@@ -36,19 +36,24 @@ void for_each_grid_sum(const Axes& axis, int dynamic_n, Visit&& visit) {
 
 /// grid[k] = min(grid[k], sum) for every point k of an M^D grid, as for_each_grid_sum visits
 /// them, a row along axis 0 at a time: fixed-size array operations the compiler vectorises.
-template <int D, int M>
+/// With `assign`, grid[k] = sum: the first candidate's values, so no grid is filled first.
+template <int D, int M, bool assign = false>
 void min_into_grid(const std::array<std::array<double, M>, D>& axis, double* grid) {
   using Row = Eigen::Array<double, M, 1>;
   const Eigen::Map<const Row> first(axis[0].data());
+  const auto into = [](Eigen::Map<Row> row, const auto& sums) {
+    if constexpr (assign)
+      row = sums;
+    else
+      row = row.min(sums);
+  };
   for (int j1 = 0; j1 < M; ++j1) {
     if constexpr (D == 2) {
-      Eigen::Map<Row> row(grid + std::ptrdiff_t{j1} * M);
-      row = row.min(first + axis[1][j1]);
+      into(Eigen::Map<Row>(grid + std::ptrdiff_t{j1} * M), first + axis[1][j1]);
     } else {
-      for (int j2 = 0; j2 < M; ++j2) {
-        Eigen::Map<Row> row(grid + std::ptrdiff_t{j1 + j2 * M} * M);
-        row = row.min(first + axis[1][j1] + axis[2][j2]);
-      }
+      for (int j2 = 0; j2 < M; ++j2)
+        into(Eigen::Map<Row>(grid + std::ptrdiff_t{j1 + j2 * M} * M),
+             first + axis[1][j1] + axis[2][j2]);
     }
   }
 }
@@ -123,9 +128,11 @@ template <int D>
 template <int N>
 void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
   constexpr int corners_per_axis = N > 0 ? N + 1 : 0;
-  const double inf = std::numeric_limits<double>::infinity();
-  std::fill(corner2_.begin(), corner2_.end(), inf);
-  std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
+  if constexpr (N == 0) {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::fill(corner2_.begin(), corner2_.end(), inf);
+    std::fill(sub_min2_.begin(), sub_min2_.end(), inf);
+  }
   const PointSet<D>& points = field_.points();
   double* corner2 = corner2_.data();
   double* sub_min2 = sub_min2_.data();
@@ -148,7 +155,12 @@ void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
     else
       return sub_axis_;
   }();
-  for (const PointId p : candidates) {
+  if constexpr (N > 0) {
+    axis_terms<N>(points[candidates.front()], corner_axis, sub_axis);
+    min_into_grid<D, N + 1, true>(corner_axis, corner2);
+    min_into_grid<D, N, true>(sub_axis, sub_min2);
+  }
+  for (const PointId p : candidates.subspan(N > 0 ? 1 : 0)) {
     axis_terms<N>(points[p], corner_axis, sub_axis);
     if constexpr (N > 0) {
       min_into_grid<D, N + 1>(corner_axis, corner2);
@@ -160,11 +172,21 @@ void LeafSampler<D>::evaluate(std::span<const PointId> candidates) {
                            [&](int s, double d2) { sub_min2[s] = std::min(sub_min2[s], d2); });
     }
   }
-  // Each sub-box's largest corner value, once: every level tested against it reads it.
-  for (std::size_t s = 0; s < sub_max2_.size(); ++s) {
-    double m = 0;
-    for (const int offset : corner_offset_) m = std::max(m, corner2[sub_corner_[s] + offset]);
-    sub_max2_[s] = m;
+  // Each sub-box's largest corner value, once: every level tested against it reads it. In 2D,
+  // with the parts known, the larger of neighbouring corners along x and then along y, as
+  // fixed-size array operations (corner (i, j) at i + (N + 1) j, sub-box (i, j) at i + N j).
+  if constexpr (D == 2 && N > 0) {
+    const Eigen::Map<const Eigen::Array<double, N + 1, N + 1>> at(corner2);
+    const Eigen::Array<double, N, N + 1> along_x =
+        at.template topRows<N>().max(at.template bottomRows<N>());
+    Eigen::Map<Eigen::Array<double, N, N>>(sub_max2_.data()) =
+        along_x.template leftCols<N>().max(along_x.template rightCols<N>());
+  } else {
+    for (std::size_t s = 0; s < sub_max2_.size(); ++s) {
+      double m = 0;
+      for (const int offset : corner_offset_) m = std::max(m, corner2[sub_corner_[s] + offset]);
+      sub_max2_[s] = m;
+    }
   }
   // A corner's object is that of the first candidate at its minimum, as a running minimum
   // would keep it; found in a second pass, and only where the candidates' objects differ.
