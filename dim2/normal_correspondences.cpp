@@ -283,6 +283,7 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
   const PointSet<2>& points = s.field.points();
   const auto n_nodes = static_cast<std::uint32_t>(graph.size());
   std::vector<MeshEdge> found;
+  found.reserve(n_nodes);  // about one per node; the nodes no node above chose add a few
   std::vector<char> has_child(n_nodes, 0);
   for (std::uint32_t n = 0; n < n_nodes; ++n) {
     const int k = graph.level_of[n];
@@ -322,6 +323,7 @@ CorrespondenceSearch correspond(const ContourSetting& s, MeshGraph& graph) {
       found.push_back({n, m, EdgeKind::correspondence});
     }
   }
+  graph.edges.reserve(graph.edges.size() + found.size());
   for (const MeshEdge& e : found) graph.add_edge(e.a, e.b, e.kind);
   return result;
 }

@@ -344,6 +344,14 @@ class Subdivision {
     pinch_free_.clear();
     face_box_.clear();
     unchecked_faces_.clear();
+    // A planar graph has at most one face more than it has edges: grown, not copied.
+    const std::size_t faces = edges_.size() + 1;
+    face_first_.reserve(faces);
+    face_alive_.reserve(faces);
+    bounded_.reserve(faces);
+    pinch_free_.reserve(faces);
+    face_box_.reserve(faces);
+    unchecked_faces_.reserve(faces);
     for (std::uint32_t h0 = 0; h0 < face_.size(); ++h0)
       if (alive_[h0 / 2] && face_[h0] == none) add_face(h0);
   }
