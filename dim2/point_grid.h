@@ -113,9 +113,8 @@ class PointGrid {
     return {b,
             std::max(std::sqrt(extent.prod() / double(ids.size() + 1)), extent.maxCoeff() / 1024)};
   }
-  /// Calls consider(id) for the points of square rings of cells about q's, rings 0 and 1 first,
-  /// until enough(reach) holds for the distance `reach` below which every point has been
-  /// considered.
+  /// Calls consider(id) for the points of square rings of cells about q's, ring 0 first, until
+  /// enough(reach) holds for the distance `reach` below which every point has been considered.
   template <class Consider, class Enough>
   void search_rings(const Vec<2>& q, Consider& consider, Enough&& enough) const {
     // Cells x0 to x1 of row y: their indexed points are contiguous, so one loop reads them
@@ -128,13 +127,9 @@ class PointGrid {
         for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
     };
     const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
-    // Rings 0 and 1 at once, as three rows: q's cell alone seldom settles a search, and a ring
-    // of single cells is a loop each.
-    for (int y = std::max(0, cy - 1); y <= std::min(cells_.count(1) - 1, cy + 1); ++y)
-      visit(std::max(0, cx - 1), std::min(cells_.count(0) - 1, cx + 1), y);
-    for (int r = 1;; ++r) {
+    for (int r = 0;; ++r) {
       // Ring r: its top and bottom rows whole, between them its two end cells.
-      for (int y = std::max(0, cy - r); r > 1 && y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
+      for (int y = std::max(0, cy - r); y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
         if (y == cy - r || y == cy + r) {
           visit(std::max(0, cx - r), std::min(cells_.count(0) - 1, cx + r), y);
         } else {
