@@ -215,8 +215,8 @@ void LeafSampler<D>::axis_terms(const Vec<D>& x, CornerAxes& corner_axis, SubAxe
   for (int i = 0; i < D; ++i) {
     const double* e = edges_[i].data();
     if constexpr (N > 0) {
-      // The same values as fixed-size arrays, which vectorise: e[t] - x is the offset of the
-      // sub-range's lower end and, negated exactly, x - e[t] that of the upper end of the last.
+      // The same values as fixed-size arrays, which vectorise: for sub-range t, d[t] = e[t] - x
+      // is lo - x, and -d[t + 1] is x - hi exactly.
       using Edges = Eigen::Array<double, N + 1, 1>;
       const Edges d = Eigen::Map<const Edges>(e) - x[i];
       Eigen::Map<Edges>(corner_axis[i].data()) = d.square();

@@ -60,7 +60,7 @@ void contour_offsets(const ContourSetting& s, MeshGraph& graph) {
   const OffsetNodes<2> offsets =
       offset_nodes(s.field, s.adjacency, s.nearest, s.levels, s.subsamples);
   const auto first = static_cast<std::uint32_t>(graph.size());
-  // With room for the merged nodes that may follow: a few per hundred offset nodes.
+  // An eighth more for the merged nodes that follow (donut has two per hundred offset nodes).
   graph.reserve(graph.size() + offsets.size() + offsets.size() / 8);
   for (std::size_t n = 0; n < offsets.size(); ++n)
     graph.add_node(offsets.position[n], offsets.level[n], offsets.leaf[n]);

@@ -746,6 +746,8 @@ class Subdivision {
         count += fresh;
       }
     }
+    mesh.nodes.reserve(count);
+    mesh.levels.reserve(count);
     for (std::uint32_t i = 0; i < count; ++i) {
       mesh.nodes.push_back(xy_[reached[i]]);
       mesh.levels.push_back(level_[reached[i]]);
