@@ -283,6 +283,13 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
   const std::size_t site_count = distinct.coords.size();
   std::vector<Vec<2>> all = distinct.coords;
   if (!segments.empty()) {
+    // The boundary's tests square lengths across the sites before any root is made.
+    Vec<2> lo = all[0], hi = all[0];
+    for (const Vec<2>& p : all) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    require_normal_squares((hi - lo).maxCoeff(), smallest_leaf, "the sites' spacing");
     bool collinear = true;
     for (std::size_t k = 2; k < site_count && collinear; ++k)
       collinear = orient(all[0], all[1], all[k]) == 0;

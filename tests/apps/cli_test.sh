@@ -244,6 +244,9 @@ bad "voronoi two sites" "at least 3 distinct sites" $(printf '0 0\n1 1\n1 1\n' >
 bad "voronoi nan" "not a finite number" $(voronoi --points "$work/nan.txt")
 bad "voronoi collinear with a hole" "all lie on one line" $(voronoi --points "$work/line.txt" --poly "$work/line.poly")
 bad "voronoi overlapping holes" "holes may not overlap" $(voronoi --points "$work/p2.txt" --poly "$work/overlap.poly")
+# A hole far beyond the sites: its tests square lengths that overflow before any root is made.
+printf '3 2 0 0\n1 1e161 0\n2 0 1e161\n3 -1e161 -1e161\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n' > "$work/vast.poly"
+bad "voronoi hole whose squares overflow" "overflow doubles" $(voronoi --points "$work/p2.txt" --poly "$work/vast.poly")
 # 3D Voronoi edges: the eight corners of a cube (co-spherical) and its centre, one duplicate.
 printf '0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n0.5 0.5 0.5\n1 1 1\n' > "$work/cube.txt"
 if "$cdfmesh" voronoi --dim 3 --points "$work/cube.txt" --out-edges "$work/v3.csv" --out-vtu "$work/v3.vtu" \
