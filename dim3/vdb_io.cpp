@@ -7,6 +7,10 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "core/errors.h"
+#include "core/text_fields.h"
 
 namespace cdf {
 
@@ -20,6 +24,15 @@ VdbSummary write_vdb(const Field<3>& field, const VdbBand& band, std::ostream& o
   const double voxel = tree.side(finest);
   const double reach = band.half_width * voxel;
   const double top = *std::max_element(band.levels.begin(), band.levels.end());
+  // OpenVDB refuses a transform whose voxel volume is within its tolerance of zero, and the grid
+  // holds floats: either is bad input, refused before anything is written.
+  if (voxel * voxel * voxel < 3 * openvdb::math::Tolerance<double>::value())
+    throw InputError("--out-vdb: the finest leaf, " + format_real(voxel, 3) +
+                     ", is below the smallest voxel OpenVDB takes (about 1.5e-05): scale the "
+                     "points up");
+  if (!(top + reach <= std::numeric_limits<float>::max()))
+    throw InputError("--out-vdb: distances up to " + format_real(top + reach, 3) +
+                     " overflow the grid's floats: scale the points down");
   auto grid = openvdb::FloatGrid::create(float(top + reach));
   grid->setName("distance");
   openvdb::math::Transform::Ptr transform = openvdb::math::Transform::createLinearTransform(voxel);

@@ -213,6 +213,9 @@ rm -f "$work/out.vdb"
 bad "vdb in 2D" "--out-vdb: OpenVDB grids are 3D" $(field --points "$work/p2.txt" --min-leaf 0.1 --out-vdb "$work/out.vdb")
 [ ! -e "$work/out.vdb" ] && pass || fail "vdb in 2D leaves no file"
 bad "vdb half-width" "--vdb-half-width: must be positive" $(field --dim 3 --points "$work/p3.txt" --min-leaf 0.1 --out-vdb "$work/out.vdb" --vdb-half-width 0)
+printf '0 0 0\n1e-9 0 0\n0 1e-9 0\n0 0 1e-9\n' > "$work/speck3.txt"
+bad "vdb voxels below OpenVDB's smallest" "below the smallest voxel OpenVDB takes" $(field --dim 3 --points "$work/speck3.txt" --min-leaf 1e-10 --out-vdb "$work/out.vdb")
+[ ! -e "$work/out.vdb" ] && pass || fail "refused vdb leaves no file"
 
 # Voronoi-dual meshing.
 voronoi() { echo voronoi --out-edges "$work/out.csv" "$@"; }

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/errors.h"
 #include "core/predicates.h"
 #include "core/refine.h"
 #include "dim3/generators.h"
@@ -66,6 +67,22 @@ TEST(VdbIo, ReadsBackAsTheExactDistanceInTheBand) {
     if (in_band(d, -1e-6)) {
       ASSERT_TRUE(accessor.isValueOn(ijk)) << ijk;
     }
+  }
+}
+
+// Voxels OpenVDB's transform refuses, and distances beyond its floats, are bad input: refused
+// with nothing written, as the command line needs.
+TEST(VdbIo, RefusesVoxelsAndDistancesOpenVdbCannotHold) {
+  for (const double scale : {1e-6, 1e40}) {
+    const PointSet<3> points = sphere_points(Vec<3>(0.5, 0.5, 0.5) * scale, 0.3 * scale, 50);
+    const std::vector<double> levels = {0.1 * scale};
+    RefineOptions options;
+    options.min_leaf = 0.1 * scale;
+    const Field<3> field =
+        refine_root_down(points, {Vec<3>(0, 0, 0), scale}, options, CrossesLevel(levels));
+    std::stringstream file;
+    EXPECT_THROW(write_vdb(field, {levels, 3}, file), InputError) << scale;
+    EXPECT_TRUE(file.str().empty());
   }
 }
 
