@@ -42,6 +42,7 @@ class PointGrid {
       return;
     }
     const std::size_t cell = cells_.index(xy_[id]);
+    held_ = {held_.lo.cwiseMin(xy_[id]), held_.hi.cwiseMax(xy_[id])};
     added_.push_back({id, head_[cell]});
     head_[cell] = static_cast<std::uint32_t>(added_.size() - 1);
   }
@@ -72,7 +73,7 @@ class PointGrid {
 
   /// The point nearest q, lowest id among ties, as (squared distance, id); (HUGE_VAL, none)
   /// for an empty grid. Without the k-list's bookkeeping: one comparison per point.
-  Hit nearest(const Vec<2>& q) const {
+  [[gnu::always_inline]] Hit nearest(const Vec<2>& q) const {
     // (squared distance, id) as one integer: a squared distance is never negative, so its bits
     // order as it does, and comparing integers compiles to a select, where comparing the pair
     // would be an unpredictable branch (a GNU extension; Debian's compilers have it).
@@ -103,6 +104,7 @@ class PointGrid {
     ids_ = std::move(sorted);
     head_.assign(cells_.size(), none);
     added_.clear();
+    held_ = ids.empty() ? Box<2>{Vec<2>::Zero(), Vec<2>::Zero()} : Box<2>::around(xy_, ids);
   }
 
   /// About one point per cell, at most 1024 cells along an axis.
@@ -115,8 +117,11 @@ class PointGrid {
   }
   /// Calls consider(id) for the points of square rings of cells about q's, ring 0 first, until
   /// enough(reach) holds for the distance `reach` below which every point has been considered.
+  /// Forced inline, as nearest() is: GCC stopped inlining them once the bound for far queries
+  /// was added, and the calls cost the correspondence search 2 to 3% more instructions.
   template <class Consider, class Enough>
-  void search_rings(const Vec<2>& q, Consider& consider, Enough&& enough) const {
+  [[gnu::always_inline]] void search_rings(const Vec<2>& q, Consider& consider,
+                                           Enough&& enough) const {
     // Cells x0 to x1 of row y: their indexed points are contiguous, so one loop reads them
     // (a loop per cell would end unpredictably in each).
     const auto visit = [&](int x0, int x1, int y) {
@@ -137,12 +142,15 @@ class PointGrid {
           if (cx + r < cells_.count(0)) visit(cx + r, cx + r, y);
         }
       }
-      const double reach = unvisited_distance(q, cx, cy, r);
+      // Most searches end within a few rings, where the bound of the block's sides will do.
+      const double reach = r < few_rings ? unvisited_distance(q, cx, cy, r)
+                                         : unvisited_distance_from_afar(q, cx, cy, r);
       if (enough(reach) || reach == HUGE_VAL) return;
     }
   }
-  /// A lower bound of q's distance to every cell outside the (2r + 1)^2 block about (cx, cy),
-  /// less a margin for the rounding of GridCells::of; HUGE_VAL once the block covers the grid.
+  /// A lower bound of q's distance to every point outside the (2r + 1)^2 block about (cx, cy),
+  /// less a margin for the rounding of GridCells::of; HUGE_VAL once the block covers the grid:
+  /// such a point lies beyond one of the block's sides.
   double unvisited_distance(const Vec<2>& q, int cx, int cy, int r) const {
     double reach = HUGE_VAL;
     const int c[2] = {cx, cy};
@@ -153,6 +161,29 @@ class PointGrid {
     }
     return reach == HUGE_VAL ? reach : std::max(0.0, reach - 1e-6 * cells_.side());
   }
+  /// The same, no smaller, for q far outside the points (a query far from a level's nodes),
+  /// where the sides' distance stays small while every cell is searched: the point also lies in
+  /// the box of the points held, so q's distance from that box along the other axis adds.
+  /// Out of line: only long searches reach it.
+  [[gnu::noinline]] double unvisited_distance_from_afar(const Vec<2>& q, int cx, int cy,
+                                                        int r) const {
+    const Vec<2> outside = (held_.lo - q).cwiseMax(q - held_.hi).cwiseMax(0.0);
+    const int c[2] = {cx, cy};
+    double reach2 = HUGE_VAL;
+    for (int i = 0; i < 2; ++i) {
+      const double across = outside[1 - i] * outside[1 - i];
+      const auto beyond = [&](double d) {
+        const double t = std::max({d, outside[i], 0.0});
+        reach2 = std::min(reach2, t * t + across);
+      };
+      if (c[i] - r > 0) beyond(q[i] - cells_.start(c[i] - r, i));
+      if (c[i] + r < cells_.count(i) - 1) beyond(cells_.start(c[i] + r + 1, i) - q[i]);
+    }
+    return reach2 == HUGE_VAL ? reach2 : std::max(0.0, std::sqrt(reach2) - 1e-6 * cells_.side());
+  }
+
+  /// Rings searched with the sides' bound before the one that adds the points' box.
+  static constexpr int few_rings = 4;
 
   struct Added {
     std::uint32_t id, next;  ///< the point, and the one added before it to its cell
@@ -163,6 +194,7 @@ class PointGrid {
   std::vector<std::uint32_t> begin_, ids_;
   std::vector<std::uint32_t> head_;  ///< per cell, the last point added to it since indexing
   std::vector<Added> added_;
+  Box<2> held_;  ///< the box of every point held, indexed or added
 };
 
 }  // namespace cdf

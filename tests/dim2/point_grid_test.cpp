@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 namespace cdf {
@@ -58,7 +59,7 @@ TEST(PointGrid, FindsTheSameNearestPointsAsBruteForce) {
 }
 
 /// Grown from two points, some added outside the box it was built over: after every insertion
-/// the grid answers as brute force over all points so far.
+/// the grid answers as brute force over all points so far, near them and far from them.
 TEST(PointGrid, InsertedPointsAreFoundAsIfIndexedFromTheStart) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -70,13 +71,31 @@ TEST(PointGrid, InsertedPointsAreFoundAsIfIndexedFromTheStart) {
   for (std::uint32_t id = 2; id < xy.size(); ++id) {
     grid.insert(id);
     ids.push_back(id);
-    const Vec<2> q = 2.0 * Vec<2>(u(rng), u(rng));
+    // Far queries search many rings, bounded through the box of the points held, which the
+    // points added outside it must have grown.
+    const Vec<2> q = (id % 5 == 0 ? 40.0 : 2.0) * Vec<2>(u(rng), u(rng));
     ASSERT_EQ(grid.nearest(q), brute_nearest(xy, ids, q, 1, 0).front()) << "after " << id;
     for (const std::size_t k : {1, 8, 64}) {
       grid.nearest(q, k, hits, [](std::uint32_t) { return true; });
       ASSERT_EQ(hits, brute_nearest(xy, ids, q, k, 0)) << "after " << id << " k " << k;
     }
   }
+}
+
+/// A point added outside the box the grid was built over, nearest a query far beyond both: the
+/// bound for far queries must count it among the points held.
+TEST(PointGrid, APointAddedOutsideIsFoundFromAfar) {
+  std::vector<Vec<2>> xy;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) xy.emplace_back(0.1 * i + 0.05, 0.1 * j + 0.05);
+  std::vector<std::uint32_t> ids(xy.size());
+  std::iota(ids.begin(), ids.end(), 0u);
+  xy.emplace_back(5, 0.5);
+  PointGrid grid(xy, ids);
+  grid.insert(100);
+  ids.push_back(100);
+  for (const Vec<2>& q : {Vec<2>(30, 30), Vec<2>(30, -30), Vec<2>(6, 40), Vec<2>(-30, 0.5)})
+    EXPECT_EQ(grid.nearest(q), brute_nearest(xy, ids, q, 1, 0).front()) << q.transpose();
 }
 
 TEST(PointGrid, AllPointsOnOneLineOrOnePlace) {
