@@ -1,6 +1,6 @@
 /// @file
 /// The square cells of a uniform grid over a box, numbered row by row: the geometry that
-/// EdgeGrid, BoxGrid, PointGrid and the crossing test share.
+/// EdgeGrid, PointGrid and the crossing test share.
 #pragma once
 
 #include <algorithm>

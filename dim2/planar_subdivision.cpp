@@ -13,7 +13,6 @@
 #include "core/disjoint_sets.h"
 #include "core/radix_sort.h"
 #include "core/robust_predicates.h"
-#include "dim2/box_grid.h"
 #include "dim2/crossing_free.h"
 #include "dim2/edge_grid.h"
 #include "dim2/point_grid.h"
@@ -546,9 +545,6 @@ class Subdivision {
       component_of_face[f] = c;
       if (!bounded_[f]) outer.push_back(f);
     }
-    BoxGrid faces(bounds_of_used_nodes(), face_first_.size());
-    for (std::uint32_t f = 0; f < face_first_.size(); ++f)
-      if (bounded_[f]) faces.insert(f, face_box_[f]);
     // Rings are walked only for the faces whose box holds an island.
     std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> rings;
     const auto ring = [&](std::uint32_t f) -> std::span<const std::uint32_t> {
@@ -556,25 +552,41 @@ class Subdivision {
       if (fresh) append_face_nodes(f, at->second);
       return at->second;
     };
-    // Each nested component with the innermost bounded face of another around it.
+    // Each component's outer face has the innermost bounded face of another around its first
+    // node, if any (lowest number among equal areas). The faces look for the few first nodes in
+    // their boxes: boxes registered in a grid's cells cost their area, which for the long fans
+    // to a far level is most of the grid each.
+    std::vector<std::uint32_t> firsts, outer_at(xy_.size(), none);
+    for (std::uint32_t k = 0; k < outer.size(); ++k) {
+      firsts.push_back(origin(face_first_[outer[k]]));
+      assert(outer_at[firsts.back()] == none);  // components share no node
+      outer_at[firsts.back()] = k;
+    }
+    const PointGrid islands(xy_, firsts);
+    const Box<2> reach = Box<2>::around(xy_, firsts);
+    std::vector<std::uint32_t> around(outer.size(), none);
+    std::vector<double> around_area(outer.size(), HUGE_VAL);
+    for (std::uint32_t f = 0; f < face_first_.size(); ++f) {
+      const Box<2>& box = face_box_[f];
+      if (!bounded_[f] || !boxes_meet(box.lo, box.hi, reach.lo, reach.hi)) continue;
+      islands.for_each_near(box, [&](std::uint32_t node) {
+        const std::uint32_t k = outer_at[node];
+        const Vec<2>& q = xy_[node];
+        if (component_of_face[f] == component_of_face[outer[k]]) return;
+        if (!within_box(q, box.lo, box.hi) || !inside(ring(f), q)) return;
+        const double a = ring_area(xy_, ring(f));
+        if (a < around_area[k]) {
+          around_area[k] = a;
+          around[k] = f;
+        }
+      });
+    }
     std::vector<std::pair<std::uint32_t, std::uint32_t>> nested;  // (outer face, face around)
     std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> nested_in;  // by face around
-    for (const std::uint32_t o : outer) {
-      const Vec<2>& q = xy_[origin(face_first_[o])];
-      std::uint32_t around = none;
-      double around_area = HUGE_VAL;
-      for (const std::uint32_t f : faces.near(q)) {
-        if (component_of_face[f] == component_of_face[o]) continue;
-        if (!within_box(q, face_box_[f].lo, face_box_[f].hi) || !inside(ring(f), q)) continue;
-        const double a = ring_area(xy_, ring(f));
-        if (a < around_area) {
-          around_area = a;
-          around = f;
-        }
-      }
-      if (around == none) continue;
-      nested.emplace_back(o, around);
-      nested_in[around].push_back(o);
+    for (std::uint32_t k = 0; k < outer.size(); ++k) {
+      if (around[k] == none) continue;
+      nested.emplace_back(outer[k], around[k]);
+      nested_in[around[k]].push_back(outer[k]);
     }
     fewest_nested_ = std::min(fewest_nested_, nested.size());
     // A bridge inside face f can only conflict with an edge of f's ring or of a component

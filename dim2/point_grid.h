@@ -91,6 +91,15 @@ class PointGrid {
     return {best_d2(), std::uint32_t(best)};
   }
 
+  /// Calls fn(id) for the points of the cells the box overlaps: every point in the box, and
+  /// some near it.
+  template <class Fn>
+  void for_each_near(const Box<2>& box, Fn&& fn) const {
+    const int x0 = cells_.of(box.lo.x(), 0), x1 = cells_.of(box.hi.x(), 0);
+    for (int y = cells_.of(box.lo.y(), 1); y <= cells_.of(box.hi.y(), 1); ++y)
+      visit_row(x0, x1, y, fn);
+  }
+
   static constexpr std::uint32_t none = UINT32_MAX;
 
  private:
@@ -115,6 +124,16 @@ class PointGrid {
     return {b,
             std::max(std::sqrt(extent.prod() / double(ids.size() + 1)), extent.maxCoeff() / 1024)};
   }
+  /// Calls fn(id) for the points of cells x0 to x1 of row y: their indexed points are
+  /// contiguous, so one loop reads them (a loop per cell would end unpredictably in each).
+  template <class Fn>
+  void visit_row(int x0, int x1, int y, Fn& fn) const {
+    const std::size_t first = cells_.index(x0, y), last = cells_.index(x1, y);
+    for (std::uint32_t i = begin_[first]; i < begin_[last + 1]; ++i) fn(ids_[i]);
+    if (added_.empty()) return;
+    for (std::size_t cell = first; cell <= last; ++cell)
+      for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) fn(added_[a].id);
+  }
   /// Calls consider(id) for the points of square rings of cells about q's, ring 0 first, until
   /// enough(reach) holds for the distance `reach` below which every point has been considered.
   /// Forced inline, as nearest() is: GCC stopped inlining them once the bound for far queries
@@ -122,15 +141,7 @@ class PointGrid {
   template <class Consider, class Enough>
   [[gnu::always_inline]] void search_rings(const Vec<2>& q, Consider& consider,
                                            Enough&& enough) const {
-    // Cells x0 to x1 of row y: their indexed points are contiguous, so one loop reads them
-    // (a loop per cell would end unpredictably in each).
-    const auto visit = [&](int x0, int x1, int y) {
-      const std::size_t first = cells_.index(x0, y), last = cells_.index(x1, y);
-      for (std::uint32_t i = begin_[first]; i < begin_[last + 1]; ++i) consider(ids_[i]);
-      if (added_.empty()) return;
-      for (std::size_t cell = first; cell <= last; ++cell)
-        for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) consider(added_[a].id);
-    };
+    const auto visit = [&](int x0, int x1, int y) { visit_row(x0, x1, y, consider); };
     const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
     for (int r = 0;; ++r) {
       // Ring r: its top and bottom rows whole, between them its two end cells.

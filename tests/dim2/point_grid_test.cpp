@@ -98,6 +98,33 @@ TEST(PointGrid, APointAddedOutsideIsFoundFromAfar) {
     EXPECT_EQ(grid.nearest(q), brute_nearest(xy, ids, q, 1, 0).front()) << q.transpose();
 }
 
+/// Every point held in a box, indexed or added (outside the grid too), is visited: random
+/// boxes, and boxes whose sides pass through points.
+TEST(PointGrid, VisitsEveryPointInABox) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1), size(0, 0.5);
+  std::vector<Vec<2>> xy;
+  for (int i = 0; i < 500; ++i) xy.push_back((i % 9 == 0 ? 2.0 : 1.0) * Vec<2>(u(rng), u(rng)));
+  std::vector<std::uint32_t> ids;
+  for (std::uint32_t i = 0; i < 400; ++i) ids.push_back(i);
+  PointGrid grid(xy, ids);
+  for (std::uint32_t id = 400; id < 450; ++id) {
+    grid.insert(id);
+    ids.push_back(id);
+  }
+  for (int t = 0; t < 500; ++t) {
+    const Vec<2> lo = t % 2 ? Vec<2>(2.2 * u(rng), 2.2 * u(rng)) : xy[ids[t % ids.size()]];
+    const Box<2> box{lo, lo + Vec<2>(size(rng), t % 5 == 0 ? 0.0 : size(rng))};
+    std::vector<std::uint32_t> seen;
+    grid.for_each_near(box, [&](std::uint32_t id) { seen.push_back(id); });
+    std::sort(seen.begin(), seen.end());
+    for (const std::uint32_t id : ids) {
+      if (!box.contains(xy[id])) continue;
+      ASSERT_TRUE(std::binary_search(seen.begin(), seen.end(), id)) << t << " " << id;
+    }
+  }
+}
+
 TEST(PointGrid, AllPointsOnOneLineOrOnePlace) {
   const std::vector<Vec<2>> xy{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 0}};
   const PointGrid line(xy, std::vector<std::uint32_t>{0, 1, 2, 3, 4});
