@@ -111,6 +111,13 @@ class PointGrid {
     std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
     for (const std::uint32_t id : ids) sorted[fill[cells_.index(xy_[id])]++] = id;
     ids_ = std::move(sorted);
+    const int rows = cells_.count(1);
+    column_begin_.assign(std::size_t(cells_.count(0)) * (rows + 1), 0);
+    for (int x = 0; x < cells_.count(0); ++x)
+      for (int y = 0; y < rows; ++y) {
+        const std::size_t cell = cells_.index(x, y), at = std::size_t(x) * (rows + 1) + y;
+        column_begin_[at + 1] = column_begin_[at] + (begin_[cell + 1] - begin_[cell]);
+      }
     head_.assign(cells_.size(), none);
     added_.clear();
     held_ = ids.empty() ? Box<2>{Vec<2>::Zero(), Vec<2>::Zero()} : Box<2>::around(xy_, ids);
@@ -134,6 +141,16 @@ class PointGrid {
     for (std::size_t cell = first; cell <= last; ++cell)
       for (std::uint32_t a = head_[cell]; a != none; a = added_[a].next) fn(added_[a].id);
   }
+  /// The same for the cells of column x from row y0 to y1, none if y0 > y1. An empty run is
+  /// skipped at once: the sides of the rings about a query far from the points (inside a ring of
+  /// them, say) are empty for most of the search.
+  template <class Fn>
+  void visit_column(int x, int y0, int y1, Fn& fn) const {
+    if (y0 > y1) return;
+    const std::size_t at = std::size_t(x) * (cells_.count(1) + 1);
+    if (added_.empty() && column_begin_[at + y1 + 1] == column_begin_[at + y0]) return;
+    for (int y = y0; y <= y1; ++y) visit_row(x, x, y, fn);
+  }
   /// Calls consider(id) for the points of square rings of cells about q's, ring 0 first, until
   /// enough(reach) holds for the distance `reach` below which every point has been considered.
   /// Forced inline, as nearest() is: GCC stopped inlining them once the bound for far queries
@@ -141,18 +158,16 @@ class PointGrid {
   template <class Consider, class Enough>
   [[gnu::always_inline]] void search_rings(const Vec<2>& q, Consider& consider,
                                            Enough&& enough) const {
-    const auto visit = [&](int x0, int x1, int y) { visit_row(x0, x1, y, consider); };
     const int cx = cells_.of(q.x(), 0), cy = cells_.of(q.y(), 1);
+    const int columns = cells_.count(0), rows = cells_.count(1);
     for (int r = 0;; ++r) {
-      // Ring r: its top and bottom rows whole, between them its two end cells.
-      for (int y = std::max(0, cy - r); y <= std::min(cells_.count(1) - 1, cy + r); ++y) {
-        if (y == cy - r || y == cy + r) {
-          visit(std::max(0, cx - r), std::min(cells_.count(0) - 1, cx + r), y);
-        } else {
-          if (cx - r >= 0) visit(cx - r, cx - r, y);
-          if (cx + r < cells_.count(0)) visit(cx + r, cx + r, y);
-        }
-      }
+      // Ring r: its bottom and top rows whole, between them its two end columns.
+      const int x0 = std::max(0, cx - r), x1 = std::min(columns - 1, cx + r);
+      if (cy - r >= 0) visit_row(x0, x1, cy - r, consider);
+      if (r > 0 && cy + r < rows) visit_row(x0, x1, cy + r, consider);
+      const int y0 = std::max(0, cy - r + 1), y1 = std::min(rows - 1, cy + r - 1);
+      if (cx - r >= 0) visit_column(cx - r, y0, y1, consider);
+      if (r > 0 && cx + r < columns) visit_column(cx + r, y0, y1, consider);
       // Most searches end within a few rings, where the bound of the block's sides will do.
       const double reach = r < few_rings ? unvisited_distance(q, cx, cy, r)
                                          : unvisited_distance_from_afar(q, cx, cy, r);
@@ -203,6 +218,8 @@ class PointGrid {
   std::span<const Vec<2>> xy_;
   GridCells cells_;
   std::vector<std::uint32_t> begin_, ids_;
+  /// Per column x, from x * (rows + 1): how many indexed points lie in its rows below y.
+  std::vector<std::uint32_t> column_begin_;
   std::vector<std::uint32_t> head_;  ///< per cell, the last point added to it since indexing
   std::vector<Added> added_;
   Box<2> held_;  ///< the box of every point held, indexed or added
