@@ -122,19 +122,6 @@ class Subdivision {
         std::unique(edges_.begin(), edges_.end(),
                     [](const MeshEdge& e, const MeshEdge& f) { return e.a == f.a && e.b == f.b; }),
         edges_.end());
-    used_.assign(xy_.size(), 0);
-    for (const MeshEdge& e : edges_) used_[e.a] = used_[e.b] = 1;
-  }
-
-  Box<2> bounds_of_used_nodes() const {
-    Box<2> b{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};
-    for (std::size_t n = 0; n < xy_.size(); ++n) {
-      if (!used_[n]) continue;
-      b.lo = b.lo.cwiseMin(xy_[n]);
-      b.hi = b.hi.cwiseMax(xy_[n]);
-    }
-    if (b.lo.x() > b.hi.x()) b = {Vec<2>::Zero(), Vec<2>::Ones()};
-    return b;
   }
 
   /// Keeps each edge, strongest kind and then shortest first, unless it conflicts with one kept.
@@ -790,7 +777,6 @@ class Subdivision {
   std::vector<int> level_;
   std::vector<MeshEdge> edges_;
   std::vector<char> alive_;
-  std::vector<char> used_;                                ///< nodes with an edge after merging
   std::vector<char> representative_;                      ///< nodes not merged into another
   std::vector<std::uint32_t> degree_;                     ///< live edges per node
   std::vector<std::uint32_t> incident_begin_, incident_;  ///< edges per node at the last rebuild
