@@ -289,7 +289,7 @@ VoronoiMesh mesh_voronoi(std::span<const Vec<2>> input, const VoronoiJob& job) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    require_normal_squares((hi - lo).maxCoeff(), smallest_leaf, "the sites' spacing");
+    require_finite_squares((hi - lo).maxCoeff());
     bool collinear = true;
     for (std::size_t k = 2; k < site_count && collinear; ++k)
       collinear = orient(all[0], all[1], all[k]) == 0;

@@ -38,6 +38,13 @@ void require_inside(const PointSet<D>& points, const Cube<D>& root) {
                      std::to_string(points.size()) + " surface points lie outside the root");
 }
 
+void require_finite_squares(double extent) {
+  if (extent > largest_root_side)
+    throw InputError("the points span " + format_real(extent, 3) +
+                     ", which makes squared distances overflow doubles (at most " +
+                     format_real(largest_root_side, 3) + "): scale the points down");
+}
+
 void require_normal_squares(double root_side, double finest_leaf, const std::string& what) {
   if (root_side > largest_root_side)
     throw InputError("the root's side, " + format_real(root_side, 3) +

@@ -33,6 +33,10 @@ inline constexpr double smallest_leaf = 1e-150;
 ///        smallest_leaf, naming `what` sets the finest leaf
 void require_normal_squares(double root_side, double finest_leaf, const std::string& what);
 
+/// @throw InputError for points spanning more than largest_root_side: for checks that square
+///        lengths across them before any root is made
+void require_finite_squares(double extent);
+
 /// The largest absolute coordinate of the root's corners.
 template <int D>
 double magnitude(const Cube<D>& root) {

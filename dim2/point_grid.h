@@ -154,7 +154,7 @@ class PointGrid {
   /// Calls consider(id) for the points of square rings of cells about q's, ring 0 first, until
   /// enough(reach) holds for the distance `reach` below which every point has been considered.
   /// Forced inline, as nearest() is: GCC stopped inlining them once the bound for far queries
-  /// was added, and the calls cost the correspondence search 2 to 3% more instructions.
+  /// was added, and the calls cost the correspondence search 4% more instructions.
   template <class Consider, class Enough>
   [[gnu::always_inline]] void search_rings(const Vec<2>& q, Consider& consider,
                                            Enough&& enough) const {
