@@ -14,6 +14,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent libraries, as the command line's OpenVDB module links them too.
+# cdf_add_library turns semantic interposition off, which would keep calls within a library from
+# being inlined: the benchmarks run the same instruction counts as without PIC.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,7 +32,8 @@ if(CDF_SANITIZE)
   target_link_options(cdf_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# One library per source folder, dependencies pointing one way: core <- dim2, dim3 <- algorithms.
+# One library per source folder (and dim3's OpenVDB writer apart), dependencies pointing one
+# way: core <- dim2, dim3 <- algorithms.
 function(cdf_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
   add_library(cdf_${name} ${ARG_SOURCES})
@@ -37,6 +42,7 @@ function(cdf_add_library name)
   target_include_directories(cdf_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cdfmesh>)
   target_link_libraries(cdf_${name} PUBLIC ${ARG_DEPENDS} PRIVATE $<BUILD_INTERFACE:cdf_warnings>)
+  target_compile_options(cdf_${name} PRIVATE -fno-semantic-interposition)
   install(TARGETS cdf_${name} EXPORT cdfmeshTargets)
   install(FILES ${ARG_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cdfmesh/${name})
 endfunction()

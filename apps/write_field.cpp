@@ -1,10 +1,10 @@
 #include "apps/write_field.h"
 
 #include "apps/staged_output.h"
+#include "apps/vdb_module.h"
 #include "core/errors.h"
 #include "core/leaves_io.h"
 #include "dim2/quadtree_svg.h"
-#include "dim3/vdb_io.h"
 
 namespace cdf::app {
 
@@ -21,7 +21,7 @@ void write_field(const Field<D>& field, const FieldOutputs& out) {
     if (!out.svg.empty()) write_quadtree_svg(field, staged.open(out.svg));
   if constexpr (D == 3)
     if (!out.vdb.empty())
-      write_vdb(field, {out.vdb_levels, out.vdb_half_width}, staged.open(out.vdb));
+      write_vdb_by_module(field, {out.vdb_levels, out.vdb_half_width}, staged.open(out.vdb));
   staged.commit();
 }
 

@@ -216,6 +216,12 @@ bad "vdb half-width" "--vdb-half-width: must be positive" $(field --dim 3 --poin
 printf '0 0 0\n1e-9 0 0\n0 1e-9 0\n0 0 1e-9\n' > "$work/speck3.txt"
 bad "vdb voxels below OpenVDB's smallest" "below the smallest voxel OpenVDB takes" $(field --dim 3 --points "$work/speck3.txt" --min-leaf 1e-10 --out-vdb "$work/out.vdb")
 [ ! -e "$work/out.vdb" ] && pass || fail "refused vdb leaves no file"
+# OpenVDB is loaded with the .vdb writer's module only, not at every start (apps/vdb_module.h).
+LD_DEBUG=files "$cdfmesh" --help 2> "$work/loaded" > /dev/null
+grep -q libopenvdb "$work/loaded" && fail "OpenVDB loaded at start" || pass
+LD_DEBUG=files "$cdfmesh" field --dim 3 --points "$work/p3.txt" --min-leaf 0.1 --levels 0.2 \
+  --out-leaves "$work/vdb.csv" --out-vdb "$work/f.vdb" 2> "$work/loaded" > /dev/null
+grep -q libopenvdb "$work/loaded" && pass || fail "OpenVDB loaded for --out-vdb"
 
 # Voronoi-dual meshing.
 voronoi() { echo voronoi --out-edges "$work/out.csv" "$@"; }
