@@ -1,10 +1,11 @@
 /// @file
 /// The refinement of the Voronoi-dual search (thesis 4.2, step 6a; 6.2 in space), in any
 /// dimension: a cell splits while more than a limit of the sites that may be nearest in it
-/// remain and it is not yet much smaller than their spacing or its distance to them. Below
-/// that, splitting no longer separates them (co-circular or co-spherical sites stay together at
-/// any depth), and the leaf's exact test takes over. Each leaf is handed to that test as it is
-/// made (thesis: refinement "terminating whenever an edge is known").
+/// remain, they are not clustered far from it, and it is not yet much smaller than their
+/// spacing or its distance to them. Below that, splitting no longer separates them
+/// (co-circular or co-spherical sites stay together at any depth), and the leaf's exact test
+/// takes over. Each leaf is handed to that test as it is made (thesis: refinement "terminating
+/// whenever an edge is known").
 #pragma once
 
 #include <algorithm>
@@ -110,7 +111,7 @@ class NearestDescent {
       for (int k = 0; k < Dim<D>::children; ++k) {
         their_dmin2[k] = bounds[k].dmin2;
         their_list[k] = loose[k];
-        if (loose[k].size() > long_list) continue;
+        if (loose[k].size() > long_list && !seen_from_afar(loose[k], bounds[k].dmin2)) continue;
         cut(tree_.box(child(k)), loose[k], theirs[k]);
         their_list[k] = theirs[k];
       }
@@ -123,16 +124,37 @@ class NearestDescent {
     for (int k = 0; k < Dim<D>::children; ++k) visit(child(k), their_list[k], their_dmin2[k]);
   }
 
-  /// A cell splits while more than `limit` sites may be nearest in it and it is not yet
-  /// `resolution` times smaller than their spacing or its distance to them.
+  /// A cell splits while more than `limit` sites may be nearest in it, it is not yet
+  /// `resolution` times smaller than their spacing or its distance to them, and they are not
+  /// seen from afar: there the Voronoi edges through it are as good as rays from one place,
+  /// which splitting does not part, and which doubles may not even order (1e-9 across, 1e9
+  /// away, the sites' squared distances differ below their rounding); the leaf's exact test
+  /// decides them.
   bool splits(const Node<D>& node, std::span<const PointId> list, double dmin2) const {
     if (list.size() <= rule_.limit || node.level == Tree<D>::max_depth) return false;
     const double side = tree_.side(node.level);
     const double far = side * side * (rule_.resolution * rule_.resolution);
-    if (far < dmin2) return false;
+    if (far < dmin2 || seen_from_afar(list, dmin2)) return false;
     if (list.size() > long_list) return true;
     // A cut list comes nearest first: its first limit + 1 sites are those a split must part.
     return far > spacing2<D>(points_, list.first(rule_.limit + 1));
+  }
+
+  /// Whether the sites lie within an eighth of their distance from a cell: the cut then keeps
+  /// only the few that face it, however many there are, where the loose bound keeps them all,
+  /// and the cell splits no further. Else a cluster far below the root's scale made an annulus
+  /// of 38,000 leaves per octave of distance, down to the far rule's side.
+  bool seen_from_afar(std::span<const PointId> list, double dmin2) const {
+    if (!(dmin2 > 0)) return false;
+    // Any two sites bound the extent from below: most lists fail on their first two.
+    if (list.size() > 1 && dist2<D>(points_[list[0]], points_[list[1]]) * (afar * afar) >= dmin2)
+      return false;
+    Vec<D> lo = points_[list.front()], hi = lo;
+    for (const PointId p : list) {
+      lo = lo.cwiseMin(points_[p]);
+      hi = hi.cwiseMax(points_[p]);
+    }
+    return (hi - lo).squaredNorm() * (afar * afar) < dmin2;
   }
 
   /// The dominance cut of `in` over the box, into `out`; returns the least squared distance
@@ -145,9 +167,11 @@ class NearestDescent {
     return dmin2;
   }
 
-  /// Lists longer than this are narrowed by the loose bound alone: the cut is quadratic in what
-  /// it keeps.
+  /// Lists longer than this are narrowed by the loose bound alone, unless seen from afar: the
+  /// cut is quadratic in what it keeps.
   static constexpr std::size_t long_list = 64;
+  /// Sites this many times their extent away are seen from afar.
+  static constexpr double afar = 8;
 
   const PointSet<D>& points_;
   Tree<D>& tree_;

@@ -79,6 +79,19 @@ TEST(VoronoiEdges3d, BothMethodsGiveCgalsEdges) {
   }
 }
 
+TEST(VoronoiEdges3d, AClusterFarBelowTheRootsScaleStaysCheap) {
+  // 200 sites 1e-6 across and four 1e7 away: the cluster, seen from afar, is a long list the
+  // loose bound cannot shorten, and is cut by dominance instead of splitting down to the far rule.
+  std::vector<Vec<3>> sites = coords(test::uniform<3>(200, 4));
+  for (Vec<3>& p : sites) p *= 1e-6;
+  for (const Vec<3>& far :
+       {Vec<3>(1e7, 0, 0), Vec<3>(0, 1e7, 0), Vec<3>(0, 0, 1e7), Vec<3>(1e7, 1e7, 1e7)})
+    sites.push_back(far);
+  const VoronoiEdges3d octree = voronoi_edges_3d(sites, with(Voronoi3dMethod::octree));
+  EXPECT_EQ(octree.edges, test::cgal_delaunay_edges(sites));
+  EXPECT_LT(octree.leaves, 50 * sites.size());
+}
+
 TEST(VoronoiEdges3d, TheOctreeFindsEdgesOutsideATightRoot) {
   // Sites on the root's faces and corners: hull tetrahedra have their circumcentres far outside
   // (or on the boundary), where only the sites whose cells cross it decide them.

@@ -59,6 +59,38 @@ TEST(VoronoiMesh, MatchesBoostOnTwentyThousandSites) {
   }
 }
 
+TEST(VoronoiMesh, ClustersFarBelowTheRootsScaleStayCheap) {
+  // Clusters of 100 sites, 1e-9 to 1e-3 across, in the unit square: seen from afar, each is a
+  // long list the loose bound cannot shorten, which made annuli of about 38,000 leaves per
+  // octave of distance (some 2M leaves here) before the dominance cut took such lists.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Vec<2>> sites;
+  for (const double scale : {1e-9, 1e-7, 1e-5, 1e-3}) {
+    const Vec<2> corner(unit(rng), unit(rng));
+    for (int i = 0; i < 100; ++i) sites.push_back(corner + scale * Vec<2>(unit(rng), unit(rng)));
+  }
+  const VoronoiMesh mesh = mesh_voronoi(sites, {});
+  test::expect_empty_circles(sites, mesh.triangles);  // Boost takes integers only
+  EXPECT_LT(mesh.tree.leaf_count(), 100 * sites.size());
+}
+
+TEST(VoronoiMesh, AClusterDoublesCannotOrderFromAfarStaysCheap) {
+  // 100 sites 1e-9 across and four 5e9 away: from most of the root their squared distances
+  // differ below their rounding, so no cut or split parts them; cells that far stop splitting
+  // and the leaves' exact test decides (873,562 leaves and 47 s before).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Vec<2>> sites;
+  for (int i = 0; i < 100; ++i) sites.push_back(1e-9 * Vec<2>(unit(rng), unit(rng)));
+  for (const Vec<2>& far :
+       {Vec<2>(4.5e9, 4.5e9), Vec<2>(4.5e9, 5.5e9), Vec<2>(5.5e9, 5.5e9), Vec<2>(5.5e9, 4.5e9)})
+    sites.push_back(far);
+  const VoronoiMesh mesh = mesh_voronoi(sites, {});
+  test::expect_empty_circles(sites, mesh.triangles);
+  EXPECT_LT(mesh.tree.leaf_count(), 100 * sites.size());
+}
+
 TEST(VoronoiMesh, FindsTheEdgesOutsideATightRoot) {
   // The root is the sites' bounding square: every Voronoi edge between hull sites whose
   // circumcentres lie outside it is found all the same (thesis Fig. 5.23 lost them).
