@@ -18,7 +18,7 @@ extern "C" bool cdfmesh_write_vdb(const cdf::Field<3>& field, const cdf::VdbBand
 namespace cdf::app {
 
 /// write_vdb through the module (`cdfmesh_vdb.so`, beside the executable or where the install
-/// puts it), loaded on the first call and kept.
+/// puts it), loaded by the first call and never unloaded.
 /// @throw InputError as write_vdb does; std::runtime_error if the module cannot be loaded
 VdbSummary write_vdb_by_module(const Field<3>& field, const VdbBand& band, std::ostream& out);
 

@@ -11,12 +11,16 @@ namespace cdf::app {
 namespace {
 
 /// The module beside the executable (the build tree), else where the install puts it. A path,
-/// not a run path: the sanitizers' dlopen searches its own library's run path, not ours.
+/// not a run path: the sanitizers' dlopen searches its own library's run path, not ours. Never
+/// relative: that would load whatever lies at it from the working folder.
 std::filesystem::path module_path() {
   std::error_code error;
   const std::filesystem::path bin =
       std::filesystem::read_symlink("/proc/self/exe", error).parent_path();
-  const std::filesystem::path beside = bin / "cdfmesh_vdb.so";
+  if (error || !bin.is_absolute())
+    throw std::runtime_error("--out-vdb: no folder of the executable to load the writer from: " +
+                             error.message());
+  std::filesystem::path beside = bin / "cdfmesh_vdb.so";
   if (std::filesystem::exists(beside, error)) return beside;
   return bin / CDFMESH_BIN_TO_MODULE / "cdfmesh_vdb.so";
 }
