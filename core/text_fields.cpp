@@ -1,10 +1,16 @@
 #include "core/text_fields.h"
 
+#include <algorithm>
+#include <array>
+#include <bit>
 #include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <optional>
 #include <system_error>
+#include <utility>
 
 #include "core/errors.h"
 
@@ -81,13 +87,138 @@ std::vector<double> parse_real_list(std::string_view text, const std::string& wh
   return out;
 }
 
+namespace {
+
+constexpr int exact_digits = 17;
+constexpr std::uint64_t ten_to_16 = 10'000'000'000'000'000;  // the least of 17 digits
+constexpr std::uint64_t ten_to_17 = 10 * ten_to_16;
+__extension__ using Wide = unsigned __int128;
+
+/// 5^j for j up to 32: a 53-bit mantissa times 5^32 still fits 128 bits.
+constexpr std::array<Wide, 33> powers_of_5 = [] {
+  std::array<Wide, 33> p{};
+  p[0] = 1;
+  for (std::size_t j = 1; j < p.size(); ++j) p[j] = p[j - 1] * 5;
+  return p;
+}();
+
+/// The first 17 significant digits of positive v, rounded to nearest with ties to even as
+/// printf rounds its exact value, and the decimal exponent of the first: digits * 10^(exponent
+/// - 16) is v rounded. Exact, in 128-bit integers: v 10^j = m 5^j 2^(e + j) for v = m 2^e,
+/// which fits for v from 1e-14 to below 1e16 (j at most 32); outside that, no answer.
+std::optional<std::pair<std::uint64_t, int>> seventeen_digits(double v) {
+  if (!(v >= 1e-14 && v < 1e16)) return std::nullopt;
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  const int e = static_cast<int>(bits >> 52) - 1075;  // v is positive and normal here
+  const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | std::uint64_t{1} << 52;
+  // v 10^j as an integer part and the rest, a fraction of 2^shift (none for shift <= 0).
+  struct Scaled {
+    Wide whole, rest;
+    int shift;
+  };
+  const auto scaled = [&](int j) {
+    const Wide product = Wide{m} * powers_of_5[static_cast<std::size_t>(j)];
+    const int shift = -(e + j);
+    if (shift <= 0) return Scaled{product << -shift, 0, shift};
+    return Scaled{product >> shift, product & ((Wide{1} << shift) - 1), shift};
+  };
+  // floor(log10 v) is floor((e + 52) log10 2) or one more; 78913 / 2^18 is log10 2 to 1e-6.
+  int exponent = ((e + 52) * 78913) >> 18;
+  Scaled s = scaled(exact_digits - 1 - exponent);  // 17 digits before the point
+  if (s.whole >= Wide{ten_to_17}) s = scaled(exact_digits - 1 - ++exponent);
+  assert(s.whole >= ten_to_16 && s.whole < Wide{ten_to_17});
+  auto digits = static_cast<std::uint64_t>(s.whole);
+  if (s.shift > 0) {
+    const Wide half = Wide{1} << (s.shift - 1);
+    digits += s.rest > half || (s.rest == half && (digits & 1) != 0);
+  }
+  if (digits == ten_to_17) return std::pair(ten_to_16, exponent + 1);
+  return std::pair(digits, exponent);
+}
+
+/// "00" to "99", two characters a pair.
+constexpr std::array<char, 200> digit_pairs = [] {
+  std::array<char, 200> p{};
+  for (std::size_t k = 0; k < 100; ++k) {
+    p[2 * k] = static_cast<char>('0' + k / 10);
+    p[2 * k + 1] = static_cast<char>('0' + k % 10);
+  }
+  return p;
+}();
+
+/// The eight decimal digits of x < 10^8, leading zeros included.
+void write_eight_digits(char* out, std::uint32_t x) {
+  const auto pair = [](std::uint32_t k) { return &digit_pairs[std::size_t{2} * k]; };
+  const std::uint32_t high = x / 10'000, low = x % 10'000;
+  std::memcpy(out, pair(high / 100), 2);
+  std::memcpy(out + 2, pair(high % 100), 2);
+  std::memcpy(out + 4, pair(low / 100), 2);
+  std::memcpy(out + 6, pair(low % 100), 2);
+}
+
+/// printf's %.17g of the digits: fixed for exponents from -4 to 16, else d.ddde-XX, without
+/// trailing zeros in the fraction, and without the point when none is left. Copies are of
+/// fixed lengths, into room for the longest text, and the length is set after.
+char* write_seventeen_digits(char* out, std::uint64_t digits, int exponent) {
+  constexpr std::uint64_t ten_to_8 = 100'000'000;
+  std::array<char, exact_digits> text;
+  text[0] = static_cast<char>('0' + digits / ten_to_16);
+  const std::uint64_t rest = digits % ten_to_16;
+  write_eight_digits(&text[1], static_cast<std::uint32_t>(rest / ten_to_8));
+  write_eight_digits(&text[9], static_cast<std::uint32_t>(rest % ten_to_8));
+  int significant = exact_digits;
+  while (significant > 1 && text[significant - 1] == '0') --significant;
+  if (exponent < -4) {
+    out[0] = text[0];
+    out[1] = '.';
+    std::memcpy(out + 2, &text[1], exact_digits - 1);
+    out += significant > 1 ? significant + 1 : 1;
+    const int down = -exponent;  // 5 to 14: two digits
+    const std::array<char, 4> tail = {'e', '-', static_cast<char>('0' + down / 10),
+                                      static_cast<char>('0' + down % 10)};
+    std::memcpy(out, tail.data(), tail.size());
+    return out + tail.size();
+  }
+  if (exponent < 0) {
+    constexpr std::array<char, 5> lead = {'0', '.', '0', '0', '0'};  // the most zeros, for 1e-4
+    std::memcpy(out, lead.data(), lead.size());
+    std::memcpy(out + 1 - exponent, text.data(), exact_digits);
+    return out + 1 - exponent + significant;
+  }
+  std::memcpy(out, text.data(), exact_digits);
+  const int point = exponent + 1;
+  if (significant <= point) return out + point;
+  std::memmove(out + point + 1, out + point, exact_digits - 1);
+  out[point] = '.';
+  return out + significant + 1;
+}
+
+}  // namespace
+
 RealText::RealText(double v, int digits) {
+  char* const first = chars_.data();
+  if (digits == exact_digits) {
+    // The writers' reals: to_chars with a precision took most of the time of writing a field
+    // or a mesh, with four times the instructions of this exact integer path.
+    char* out = first;
+    if (std::signbit(v)) *out++ = '-';
+    if (v == 0) {  // the plane's z in every 2D VTK file
+      *out++ = '0';
+      size_ = static_cast<std::size_t>(out - first);
+      return;
+    }
+    if (const auto decimal = seventeen_digits(std::abs(v))) {
+      size_ = static_cast<std::size_t>(
+          write_seventeen_digits(out, decimal->first, decimal->second) - first);
+      return;
+    }
+  }
   // to_chars with a precision is specified as printf's %.*g, without printf's multiprecision
-  // digit generation (most of the time of writing a mesh).
-  const auto [end, error] = std::to_chars(chars_.data(), chars_.data() + chars_.size(), v,
-                                          std::chars_format::general, digits);
+  // digit generation.
+  const auto [end, error] =
+      std::to_chars(first, first + chars_.size(), v, std::chars_format::general, digits);
   assert(error == std::errc());
-  size_ = static_cast<std::size_t>(end - chars_.data());
+  size_ = static_cast<std::size_t>(end - first);
 }
 
 FixedText::FixedText(double v, int decimals) {

@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -76,6 +78,44 @@ TEST(RealText, IsPrintfsTextAndReadsBack) {
                 std::bit_cast<std::uint64_t>(v))
           << text;
     }
+  }
+}
+
+/// The 17 digits the writers print come from exact integer arithmetic for reals from 1e-14 to
+/// 1e16, and are still printf's text where that is hardest: exact ties at the 18th digit
+/// (N / 2^b with N odd and N 5^b of 18 digits, which round to even), the neighbours of powers
+/// of ten (where the exponent estimate and the fixed or exponent form change), the range's
+/// ends, and random mantissas at every binary exponent in and around it.
+TEST(RealText, SeventeenDigitsAreExactAtTiesAndPowersOfTen) {
+  std::mt19937_64 rng(17);
+  std::vector<double> values = {1e-14,
+                                1e16,
+                                9.9999999999999998e15,
+                                1e-4,
+                                9.9999999999999991e-05,
+                                0.5,
+                                100000000000000.125,
+                                2251799813685247.5};
+  for (int b = 2; b <= 25; ++b) {
+    double five_to_b = 1;
+    for (int i = 0; i < b; ++i) five_to_b *= 5;  // exact: 5^25 < 2^53
+    const auto lo = static_cast<std::uint64_t>(std::ceil(1e17 / five_to_b));
+    const std::uint64_t hi = std::min<std::uint64_t>(static_cast<std::uint64_t>(1e18 / five_to_b),
+                                                     (std::uint64_t{1} << 53) - 1);
+    for (int k = 0; k < 2000; ++k)
+      values.push_back(std::ldexp(static_cast<double>((lo + rng() % (hi - lo)) | 1), -b));
+  }
+  for (int x = -20; x <= 20; ++x) {
+    double v = std::pow(10.0, x);
+    for (int k = 0; k < 4; ++k) v = std::nextafter(v, 0.0);
+    for (int k = 0; k < 9; ++k, v = std::nextafter(v, HUGE_VAL)) values.push_back(v);
+  }
+  for (int e = -60; e <= 60; ++e)
+    for (int k = 0; k < 500; ++k)
+      values.push_back(std::ldexp(1 + static_cast<double>(rng() >> 12) * 0x1p-52, e));
+  for (const double v : values) {
+    ASSERT_EQ(real_text(v).view(), printf_g(v, 17));
+    ASSERT_EQ(real_text(-v).view(), printf_g(-v, 17));
   }
 }
 
