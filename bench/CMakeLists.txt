@@ -3,6 +3,10 @@ add_executable(cdf_bench core/field_bench.cpp)
 target_link_libraries(cdf_bench PRIVATE cdf::core cdf::dim2 cdf::dim3 benchmark::benchmark cdf_warnings)
 target_include_directories(cdf_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
+add_executable(cdf_output_bench core/output_bench.cpp)
+target_link_libraries(cdf_output_bench PRIVATE cdf::core benchmark::benchmark cdf_warnings)
+target_include_directories(cdf_output_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
 # Debian's libopenvdb-dev ships its find module in the multiarch cmake/OpenVDB folder.
 list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
