@@ -197,8 +197,9 @@ def extent(points):
 def largest_level(spec):
     try:
         if spec.startswith("geom:"):
-            first, growth, count = spec[5:].split(",")
-            return abs(float(first)) * max(1.0, abs(float(growth))) ** max(0, int(count) - 1)
+            # Offsets FIRST * GROWTH^k apart (core/levels.h): the last level is their sum.
+            first, growth, count = (abs(float(v)) for v in spec[5:].split(","))
+            return first * (count if growth == 1 else (growth ** count - 1) / (growth - 1))
         return max(abs(float(v)) for v in spec.split(","))
     except ValueError:
         return 0.0
