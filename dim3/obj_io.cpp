@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "core/text_fields.h"
+#include "core/text_out.h"
 #include "dim3/triangle_mesh.h"
 
 namespace cdf {
@@ -53,7 +54,8 @@ TriangleMesh read_obj(std::istream& in, const std::string& name) {
   return mesh;
 }
 
-void write_obj(const TriangleMesh& mesh, std::ostream& out) {
+void write_obj(const TriangleMesh& mesh, std::ostream& stream) {
+  TextOut out(stream);
   for (const Vec<3>& v : mesh.vertices)
     out << "v " << real_text(v[0]) << ' ' << real_text(v[1]) << ' ' << real_text(v[2]) << '\n';
   for (const auto& t : mesh.triangles)
