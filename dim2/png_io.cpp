@@ -50,6 +50,7 @@ void write_png(const GrayImage& image, const std::string& path) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_GRAY;
+  png.flags = PNG_IMAGE_FLAG_FAST;  // the cases' pictures are black and white: compressed anyway
   if (!png_image_write_to_file(&png, path.c_str(), 0, image.gray.data(), image.width, nullptr))
     throw InputError(path + ": cannot write PNG: " + png.message);
 }
