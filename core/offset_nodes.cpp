@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "core/leaf_sampler.h"
 #include "core/sorted_search.h"
@@ -11,42 +12,64 @@ namespace cdf {
 namespace {
 
 /// Which sub-boxes along each side of a node's leaf hold its level: side 2 * axis + upper, then
-/// the sub-box's position along the other axes, the lower axis varying fastest.
+/// the sub-box's position along the other axes, the lower axis varying fastest. One bit each,
+/// packed node after node: a byte each took 150 bytes a node in 3D (five parts), more than the
+/// rest of a node's data, and 24 KiB a node at 64 parts.
 template <int D>
 class SideFlags {
  public:
+  /// Bit `first + i` of the flags, for the `per_side` positions of one side.
+  struct Side {
+    const std::uint64_t* words;
+    std::size_t first;
+    bool operator[](std::size_t i) const {
+      const std::size_t bit = first + i;
+      return (words[bit / 64] >> (bit % 64) & 1) != 0;
+    }
+  };
+
   explicit SideFlags(int parts) : parts_(parts), per_side_(1) {
     for (int i = 1; i < D; ++i) per_side_ *= parts;
   }
   int per_side() const { return per_side_; }
-  /// Starts the flags of a new node.
-  void add_node() { flags_.resize(flags_.size() + std::size_t{2} * D * per_side_, 0); }
+  /// Starts the flags of a new node, all clear.
+  void add_node() { words_.resize(words_for(++nodes_), 0); }
   /// Marks sub-box `at` of the last node on every side it lies along.
   void mark(const std::array<int, D>& at) {
-    std::uint8_t* node = flags_.data() + flags_.size() - std::size_t{2} * D * per_side_;
+    const std::size_t node = (nodes_ - 1) * bits_per_node();
     for (int axis = 0; axis < D; ++axis) {
-      int along = 0;
+      std::size_t along = 0;
       for (int i = D - 1; i >= 0; --i)
         if (i != axis) along = along * parts_ + at[i];
-      if (at[axis] == 0) node[(2 * axis) * per_side_ + along] = 1;
-      if (at[axis] == parts_ - 1) node[(2 * axis + 1) * per_side_ + along] = 1;
+      if (at[axis] == 0) set(node + std::size_t(2 * axis) * per_side_ + along);
+      if (at[axis] == parts_ - 1) set(node + std::size_t(2 * axis + 1) * per_side_ + along);
     }
   }
-  void drop_last() { flags_.resize(flags_.size() - std::size_t{2} * D * per_side_); }
-  const std::uint8_t* of(std::uint32_t node, int side) const {
-    return flags_.data() + (std::size_t{node} * 2 * D + side) * per_side_;
+  /// Forgets the last node, clearing its flags in the word it may share with the one before.
+  void drop_last() {
+    words_.resize(words_for(--nodes_));
+    if (const std::size_t used = nodes_ * bits_per_node() % 64; used != 0)
+      words_.back() &= (std::uint64_t{1} << used) - 1;
+  }
+  Side of(std::uint32_t node, int side) const {
+    return {words_.data(), node * bits_per_node() + std::size_t(side) * per_side_};
   }
 
  private:
+  std::size_t bits_per_node() const { return std::size_t{2} * D * per_side_; }
+  std::size_t words_for(std::size_t nodes) const { return (nodes * bits_per_node() + 63) / 64; }
+  void set(std::size_t bit) { words_[bit / 64] |= std::uint64_t{1} << (bit % 64); }
+
   int parts_, per_side_;
-  std::vector<std::uint8_t> flags_;
+  std::size_t nodes_ = 0;
+  std::vector<std::uint64_t> words_;
 };
 
 /// Whether a flagged sub-box of a's side touches one of b's across their shared face. Positions
 /// along the face are in units of a finest cell / parts: exact integers.
 template <int D>
-bool touching(const Node<D>& a, const Node<D>& b, int axis, const std::uint8_t* fa,
-              const std::uint8_t* fb, int parts, int per_side) {
+bool touching(const Node<D>& a, const Node<D>& b, int axis, typename SideFlags<D>::Side fa,
+              typename SideFlags<D>::Side fb, int parts, int per_side) {
   const std::uint64_t ca = Tree<D>::cells(a.level), cb = Tree<D>::cells(b.level);
   for (int i = 0; i < per_side; ++i) {
     if (!fa[i]) continue;
