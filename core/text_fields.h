@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -36,11 +37,19 @@ std::uint32_t parse_index(std::string_view field, const std::string& where);
 /// a string without allocating, where the output files write millions of them.
 class RealText {
  public:
+  static constexpr std::size_t capacity = 40;
+
   RealText(double v, int digits);
   std::string_view view() const { return {chars_.data(), size_}; }
+  /// Copies the whole buffer (a fixed length, so no call) to `out`, which has room for
+  /// `capacity` characters, and returns the end of the text there.
+  char* copy_to(char* out) const {
+    std::memcpy(out, chars_.data(), capacity);
+    return out + size_;
+  }
 
  private:
-  std::array<char, 40> chars_;
+  std::array<char, capacity> chars_;
   std::size_t size_;
 };
 
