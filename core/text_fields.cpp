@@ -102,36 +102,44 @@ constexpr std::array<Wide, 33> powers_of_5 = [] {
   return p;
 }();
 
-/// The first 17 significant digits of positive v, rounded to nearest with ties to even as
-/// printf rounds its exact value, and the decimal exponent of the first: digits * 10^(exponent
-/// - 16) is v rounded. Exact, in 128-bit integers: v 10^j = m 5^j 2^(e + j) for v = m 2^e,
-/// which fits for v from 1e-14 to below 1e16 (j at most 32); outside that, no answer.
+/// v 10^j for positive normal v = m 2^e, exactly: v 10^j = m 5^j 2^(e + j), an integer part
+/// and the rest, a fraction of 2^shift (none for shift <= 0). The callers keep m 5^j, the
+/// integer part and the shift within 128 bits.
+struct Scaled {
+  Wide whole, rest;
+  int shift;
+
+  Scaled(double v, int j) {
+    const auto bits = std::bit_cast<std::uint64_t>(v);
+    const int e = static_cast<int>(bits >> 52) - 1075;
+    const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | std::uint64_t{1} << 52;
+    const Wide product = Wide{m} * powers_of_5[static_cast<std::size_t>(j)];
+    shift = -(e + j);
+    assert(shift < 128);
+    whole = shift <= 0 ? product << -shift : product >> shift;
+    rest = shift <= 0 ? 0 : product & ((Wide{1} << shift) - 1);
+  }
+  /// The integer part rounded half to even, as printf rounds.
+  std::uint64_t rounded() const {
+    auto n = static_cast<std::uint64_t>(whole);
+    if (shift <= 0) return n;
+    const Wide half = Wide{1} << (shift - 1);
+    return n + (rest > half || (rest == half && (n & 1) != 0));
+  }
+};
+
+/// The first 17 significant digits of positive v, rounded as printf rounds its exact value,
+/// and the decimal exponent of the first: digits * 10^(exponent - 16) is v rounded. For v from
+/// 1e-14 to below 1e16, where j is at most 32; outside that, no answer.
 std::optional<std::pair<std::uint64_t, int>> seventeen_digits(double v) {
   if (!(v >= 1e-14 && v < 1e16)) return std::nullopt;
-  const auto bits = std::bit_cast<std::uint64_t>(v);
-  const int e = static_cast<int>(bits >> 52) - 1075;  // v is positive and normal here
-  const std::uint64_t m = (bits & ((std::uint64_t{1} << 52) - 1)) | std::uint64_t{1} << 52;
-  // v 10^j as an integer part and the rest, a fraction of 2^shift (none for shift <= 0).
-  struct Scaled {
-    Wide whole, rest;
-    int shift;
-  };
-  const auto scaled = [&](int j) {
-    const Wide product = Wide{m} * powers_of_5[static_cast<std::size_t>(j)];
-    const int shift = -(e + j);
-    if (shift <= 0) return Scaled{product << -shift, 0, shift};
-    return Scaled{product >> shift, product & ((Wide{1} << shift) - 1), shift};
-  };
+  const int e = static_cast<int>(std::bit_cast<std::uint64_t>(v) >> 52) - 1075;
   // floor(log10 v) is floor((e + 52) log10 2) or one more; 78913 / 2^18 is log10 2 to 1e-6.
   int exponent = ((e + 52) * 78913) >> 18;
-  Scaled s = scaled(exact_digits - 1 - exponent);  // 17 digits before the point
-  if (s.whole >= Wide{ten_to_17}) s = scaled(exact_digits - 1 - ++exponent);
+  Scaled s(v, exact_digits - 1 - exponent);  // 17 digits before the point
+  if (s.whole >= Wide{ten_to_17}) s = Scaled(v, exact_digits - 1 - ++exponent);
   assert(s.whole >= ten_to_16 && s.whole < Wide{ten_to_17});
-  auto digits = static_cast<std::uint64_t>(s.whole);
-  if (s.shift > 0) {
-    const Wide half = Wide{1} << (s.shift - 1);
-    digits += s.rest > half || (s.rest == half && (digits & 1) != 0);
-  }
+  const std::uint64_t digits = s.rounded();
   if (digits == ten_to_17) return std::pair(ten_to_16, exponent + 1);
   return std::pair(digits, exponent);
 }
@@ -223,10 +231,31 @@ RealText::RealText(double v, int digits) {
 
 FixedText::FixedText(double v, int decimals) {
   assert(decimals >= 0 && decimals <= max_decimals);
-  const auto [end, error] = std::to_chars(chars_.data(), chars_.data() + chars_.size(), v,
-                                          std::chars_format::fixed, decimals);
+  char* const first = chars_.data();
+  const double size = std::abs(v);
+  if (size < 1e12) {
+    // v 10^decimals rounded, exactly (below 1e-7 it rounds to 0 at six decimals or fewer):
+    // to_chars with a precision took most of the time of writing a picture.
+    const std::uint64_t scaled = size < 1e-7 ? 0 : Scaled(size, decimals).rounded();
+    std::uint64_t unit = 1;
+    for (int k = 0; k < decimals; ++k) unit *= 10;
+    char* out = first;
+    if (std::signbit(v)) *out++ = '-';  // printf's "-0.000" for a negative that rounds to 0
+    out = std::to_chars(out, first + chars_.size(), scaled / unit).ptr;
+    if (decimals > 0) {
+      *out++ = '.';
+      std::uint64_t fraction = scaled % unit;
+      for (int k = decimals - 1; k >= 0; --k, fraction /= 10)
+        out[k] = static_cast<char>('0' + fraction % 10);
+      out += decimals;
+    }
+    size_ = static_cast<std::size_t>(out - first);
+    return;
+  }
+  const auto [end, error] =
+      std::to_chars(first, first + chars_.size(), v, std::chars_format::fixed, decimals);
   assert(error == std::errc());
-  size_ = static_cast<std::size_t>(end - chars_.data());
+  size_ = static_cast<std::size_t>(end - first);
 }
 
 std::string format_real(double v, int digits) {

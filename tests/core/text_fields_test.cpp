@@ -120,7 +120,8 @@ TEST(RealText, SeventeenDigitsAreExactAtTiesAndPowersOfTen) {
 }
 
 /// The pictures' coordinates are printf's %.*f text, character for character: values near
-/// rounding ties, tiny negatives (which print as -0), the extremes and random bit patterns.
+/// rounding ties and exact ones, tiny negatives (which print as -0), the ends of the exact
+/// integer path (1e-7 and 1e12), the extremes, and random bit patterns and mantissas.
 TEST(FixedText, IsPrintfsFixedText) {
   const auto printf_f = [](double v, int decimals) {
     std::vector<char> buf(400);
@@ -129,26 +130,22 @@ TEST(FixedText, IsPrintfsFixedText) {
   };
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> picture(-100, 900);
-  std::vector<double> values = {0.0,
-                                -0.0,
-                                0.0005,
-                                0.0015,
-                                -0.0004,
-                                2.5,
-                                0.125,
-                                799.9995,
-                                1e-300,
-                                -1e-300,
-                                1e22,
-                                1e300,
-                                std::numeric_limits<double>::max(),
-                                std::numeric_limits<double>::lowest(),
-                                std::numeric_limits<double>::infinity()};
+  std::vector<double> values = {
+      0.0, -0.0, 0.0005, 0.0015, -0.0004, 2.5, 0.125, 799.9995, 1e-300, -1e-300, 1e22, 1e300,
+      std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(),
+      std::numeric_limits<double>::infinity(),
+      // the ends of the exact integer path, and values that round to 0
+      1e-7, -1e-7, 9.9999999999999995e-08, 4.9999999999999998e-07, -5e-7, 999999999999.99988, 1e12};
   for (int k = 0; k < 20000; ++k) {
     const double bits = std::bit_cast<double>(rng());
     if (!std::isnan(bits)) values.push_back(bits);
     values.push_back(picture(rng));
     values.push_back(std::round(picture(rng) * 2000) / 2000);  // ties at three decimals
+    // Exact ties at every number of decimals up to 6: odd multiples of 2^-b.
+    values.push_back(
+        std::ldexp(static_cast<double>(rng() % 4000001) - 2000000, -static_cast<int>(rng() % 8)));
+    values.push_back(
+        std::ldexp(static_cast<double>(rng() >> 11), static_cast<int>(rng() % 80) - 90));
   }
   for (const double v : values)
     for (int decimals = 0; decimals <= FixedText::max_decimals; ++decimals)
