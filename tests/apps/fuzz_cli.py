@@ -289,6 +289,15 @@ def command(rng, inputs, cdfmesh, out):
             args += ["--method", "incremental"]
         if rng.random() < 0.2:
             args += ["--max-leaves", rng.choice(["1", "10", "1000"])]
+    if "--spacing" in args:
+        # A spacing far below the mesh's size asks for up to 2^27 points (a triangle takes
+        # the square of size / spacing), which cdfmesh samples and refines for minutes before
+        # its limits refuse; far enough below, the sampling limit refuses it at once, which
+        # stays a test.
+        i = args.index("--spacing") + 1
+        spacing = float(args[i])
+        if 0 < spacing and scale / spacing < 1e9:
+            args[i] = "%g" % max(spacing, scale / 100)
     if "--min-leaf" in args:
         i = args.index("--min-leaf") + 1
         leaf = float(args[i])
