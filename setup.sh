@@ -30,12 +30,17 @@ case "${1:-}" in
     build/apps/cdfmesh case circle --out demo
     ;;
   test)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCDF_BUILD_TESTS=ON > /dev/null
+    # Unity builds (eight sources a compiler run) nearly halve both builds: most of a file's
+    # compile time went to the headers and templates it shares with its neighbours.
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCDF_BUILD_TESTS=ON -DCMAKE_UNITY_BUILD=ON \
+      > /dev/null
     cmake --build build -j "$jobs"
     (cd build && ctest -j "$jobs" --output-on-failure --no-tests=error)
-    # The same suite with sanitizers and assertions; -O1 keeps it within a few minutes.
-    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
-      -DCDF_SANITIZE=ON -DCDF_BUILD_BENCH=OFF > /dev/null
+    # The same suite with sanitizers and assertions; -O1 keeps it within a few minutes. Line
+    # tables only (-g1): the reports keep file and line, and the compiler no longer tracks
+    # variables, which took half its time under the sanitizers.
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" \
+      -DCDF_SANITIZE=ON -DCDF_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON > /dev/null
     cmake --build build-sanitize -j "$jobs"
     (cd build-sanitize && ctest -j "$jobs" --output-on-failure --no-tests=error)
     ;;

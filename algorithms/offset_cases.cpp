@@ -38,7 +38,7 @@ OffsetCase wing_offsets() {
           std::move(points), job(0.02, 1.0 / 64), std::move(wing)};
 }
 
-constexpr CaseEntry<OffsetCase> entries[] = {
+constexpr CaseEntry<OffsetCase> offset_entries[] = {
     {"sphere-offsets", sphere_offsets},
     {"torus-offsets", torus_offsets},
     {"wing-offsets", wing_offsets},
@@ -47,15 +47,15 @@ constexpr CaseEntry<OffsetCase> entries[] = {
 }  // namespace
 
 bool is_offset_case(const std::string& name) {
-  return has_case<OffsetCase>(entries, name);
+  return has_case<OffsetCase>(offset_entries, name);
 }
 
 std::vector<std::pair<std::string, std::string>> list_offset_cases() {
-  return describe_cases<OffsetCase>(entries);
+  return describe_cases<OffsetCase>(offset_entries);
 }
 
 OffsetCase offset_case(const std::string& name) {
-  return make_case<OffsetCase>(entries, name);
+  return make_case<OffsetCase>(offset_entries, name);
 }
 
 }  // namespace cdf

@@ -209,7 +209,7 @@ SurfaceCase viscous_sine() {
                  sine_points(0, 2 * std::numbers::pi, 0.5, 315));
 }
 
-constexpr CaseEntry<SurfaceCase> entries[] = {
+constexpr CaseEntry<SurfaceCase> surface_entries[] = {
     {"circle", circle},
     {"sine", sine_base},
     {"sine-coarse-subsampling", sine_coarse},
@@ -226,15 +226,15 @@ constexpr CaseEntry<SurfaceCase> entries[] = {
 }  // namespace
 
 bool is_surface_case(const std::string& name) {
-  return has_case<SurfaceCase>(entries, name);
+  return has_case<SurfaceCase>(surface_entries, name);
 }
 
 std::vector<std::pair<std::string, std::string>> list_surface_cases() {
-  return describe_cases<SurfaceCase>(entries);
+  return describe_cases<SurfaceCase>(surface_entries);
 }
 
 SurfaceCase surface_case(const std::string& name) {
-  return make_case<SurfaceCase>(entries, name);
+  return make_case<SurfaceCase>(surface_entries, name);
 }
 
 }  // namespace cdf

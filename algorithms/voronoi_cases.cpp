@@ -113,7 +113,7 @@ VoronoiCase naca0012_combined() {
   return c;
 }
 
-constexpr CaseEntry<VoronoiCase> entries[] = {
+constexpr CaseEntry<VoronoiCase> voronoi_entries[] = {
     {"voronoi-hole", voronoi_hole},
     {"naca0012-combined", naca0012_combined},
 };
@@ -121,15 +121,15 @@ constexpr CaseEntry<VoronoiCase> entries[] = {
 }  // namespace
 
 bool is_voronoi_case(const std::string& name) {
-  return has_case<VoronoiCase>(entries, name);
+  return has_case<VoronoiCase>(voronoi_entries, name);
 }
 
 std::vector<std::pair<std::string, std::string>> list_voronoi_cases() {
-  return describe_cases<VoronoiCase>(entries);
+  return describe_cases<VoronoiCase>(voronoi_entries);
 }
 
 VoronoiCase voronoi_case(const std::string& name) {
-  return make_case<VoronoiCase>(entries, name);
+  return make_case<VoronoiCase>(voronoi_entries, name);
 }
 
 }  // namespace cdf

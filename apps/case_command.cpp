@@ -14,7 +14,7 @@
 namespace cdf::app {
 namespace {
 
-constexpr const char* usage =
+constexpr const char* case_usage =
     "usage: cdfmesh case NAME --out DIR\n"
     "       cdfmesh case --list\n"
     "Runs a built-in case with the thesis's parameters and writes its outputs into DIR.";
@@ -101,7 +101,7 @@ int run_case(const std::vector<std::string>& args) {
     throw InputError(e.what());
   }
   if (vm.count("help")) {
-    std::cout << usage << "\n\n" << all << "\n";
+    std::cout << case_usage << "\n\n" << all << "\n";
     return 0;
   }
   if (vm.count("list")) {

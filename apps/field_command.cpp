@@ -13,7 +13,7 @@
 namespace cdf::app {
 namespace {
 
-constexpr const char* usage =
+constexpr const char* field_usage =
     "usage: cdfmesh field --points FILE [--dim 2|3] [--root X0,Y0[,Z0],SIDE] --min-leaf H\n"
     "       (3D: --points FILE | --mesh FILE.stl|FILE.obj [--spacing S])\n"
     "                     [--refine levels|voronoi|objects|short] [--levels SPEC]\n"
@@ -113,7 +113,7 @@ int run_field(const std::vector<std::string>& args) {
       "3D: OpenVDB grid of the distance, voxels the finest leaf, in a band about the levels")(
       "vdb-half-width", po::value<std::string>(), "with --out-vdb: band half-width in voxels (3)");
   po::variables_map vm;
-  if (!parse(args, o, vm, usage)) return 0;
+  if (!parse(args, o, vm, field_usage)) return 0;
   return get_dim(vm) == 2 ? field<2>(vm) : field<3>(vm);
 }
 

@@ -13,7 +13,7 @@
 namespace cdf::app {
 namespace {
 
-constexpr const char* usage =
+constexpr const char* query_usage =
     "usage: cdfmesh query --points FILE [--dim 2|3] [--root X0,Y0[,Z0],SIDE] --at X,Y[,Z]\n"
     "Prints the exact nearest squared distance at the position and every closest point:\n"
     "a CSV row dist2,closest (space-separated 0-based indices). The field is refined only\n"
@@ -55,7 +55,7 @@ int run_query(const std::vector<std::string>& args) {
                                                            "root cube X0,Y0[,Z0],SIDE")(
       "at", po::value<std::string>()->required(), "the query position X,Y[,Z]");
   po::variables_map vm;
-  if (!parse(args, o, vm, usage)) return 0;
+  if (!parse(args, o, vm, query_usage)) return 0;
   return get_dim(vm) == 2 ? query<2>(vm) : query<3>(vm);
 }
 

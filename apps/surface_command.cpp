@@ -17,7 +17,7 @@
 namespace cdf::app {
 namespace {
 
-constexpr const char* usage =
+constexpr const char* surface_usage =
     "usage: cdfmesh surface (--points FILE | --poly FILE [--per-segment N] |\n"
     "                        --image FILE.png [--threshold T] [--thick])\n"
     "                       --levels SPEC --min-leaf H [--subsamples N]\n"
@@ -117,7 +117,7 @@ int run_surface(const std::vector<std::string>& args) {
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "out", po::value<std::string>()->required(), "output directory (created if missing)");
   po::variables_map vm;
-  if (!parse(args, o, vm, usage)) return 0;
+  if (!parse(args, o, vm, surface_usage)) return 0;
   if (get_dim(vm) == 3) return run_surface_3d(vm);
   for (const char* spatial : {"mesh", "spacing"})
     if (vm.count(spatial)) throw InputError(std::string("--") + spatial + ": only with --dim 3");

@@ -14,7 +14,7 @@
 namespace cdf::app {
 namespace {
 
-constexpr const char* usage =
+constexpr const char* voronoi_usage =
     "usage: cdfmesh voronoi --points FILE [--dim 2] [--poly FILE] [--root X0,Y0,SIDE]\n"
     "                       --out-edges FILE [--out-svg FILE [--svg-quadtree]]\n"
     "                       [--out-vtu FILE] [--out-stats FILE] [--max-leaves N]\n"
@@ -72,7 +72,7 @@ int run_voronoi(const std::vector<std::string>& args) {
       "max-leaves", po::value<std::string>(), "fail beyond this many leaves (67108864)")(
       "method", po::value<std::string>(), "3D: octree (default) or incremental");
   po::variables_map vm;
-  if (!parse(args, o, vm, usage)) return 0;
+  if (!parse(args, o, vm, voronoi_usage)) return 0;
   if (get_dim(vm) == 3) return run_voronoi_3d(vm);
   if (vm.count("method")) throw InputError("--method: only with --dim 3");
   VoronoiJob job;

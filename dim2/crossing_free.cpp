@@ -17,7 +17,7 @@
 namespace cdf {
 namespace {
 
-constexpr std::uint32_t none = UINT32_MAX;
+constexpr std::uint32_t untested = UINT32_MAX;
 /// Above this many pairs sharing a cell per segment, the grid's tests outweigh the sweep's. The
 /// thesis's cases have 5 to 45; a far level over a small surface thousands (2,800: the sweep
 /// 12 times faster); 95 levels growing from .01 by 1.05 around one, crowded and crossing, 290 (the
@@ -101,7 +101,7 @@ std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLi
   // Filled before read: default-initialised, not zeroed (megabytes for large meshes).
   const auto slot_rank = std::make_unique_for_overwrite<std::uint32_t[]>(lists.cells.size());
   // A segment through several cells meets a kept one in each it shares: tested once.
-  std::vector<std::uint32_t> tested(segments.size(), none);
+  std::vector<std::uint32_t> tested(segments.size(), untested);
   std::vector<char> kept(segments.size(), 0);
   std::vector<std::uint8_t> headings(segments.size());
   for (std::size_t s = 0; s < segments.size(); ++s)

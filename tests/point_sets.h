@@ -20,6 +20,12 @@ using DimTag = std::integral_constant<int, D>;
 /// Typed tests run each case in 2D and 3D.
 using BothDims = ::testing::Types<DimTag<2>, DimTag<3>>;
 
+/// The coordinates alone, as the Delaunay and Voronoi builders take them.
+template <int D>
+std::vector<Vec<D>> coords(const PointSet<D>& points) {
+  return {points.coords().begin(), points.coords().end()};
+}
+
 template <int D>
 PointSet<D> uniform(int n, unsigned seed) {
   return uniform_points<D>(n, seed);

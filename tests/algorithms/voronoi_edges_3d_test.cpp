@@ -17,10 +17,6 @@
 namespace cdf {
 namespace {
 
-std::vector<Vec<3>> coords(const PointSet<3>& points) {
-  return {points.coords().begin(), points.coords().end()};
-}
-
 std::vector<Vec<3>> lattice(int n) {
   std::vector<Vec<3>> sites;
   for (int x = 0; x < n; ++x)
@@ -53,14 +49,14 @@ TEST(VoronoiEdges3d, BothMethodsGiveCgalsEdges) {
   for (Vec<3>& p : jittered)
     if (rng() % 3 == 0) p[int(rng() % 3)] += (rng() % 2 ? 1 : -1) * 0x1p-40;
   // Far from 1 both ways: products overflow or underflow double, the exact stage decides.
-  std::vector<Vec<3>> huge = coords(test::uniform<3>(300, 8)), tiny = huge;
+  std::vector<Vec<3>> huge = test::coords(test::uniform<3>(300, 8)), tiny = huge;
   for (Vec<3>& p : huge) p *= 1e150;
   for (Vec<3>& p : tiny) p *= 1e-150;
   const std::vector<std::pair<std::string, std::vector<Vec<3>>>> inputs = {
-      {"uniform 5000", coords(test::uniform<3>(5000, 1))},
-      {"clustered 5000", coords(test::clustered<3>(5000, 2))},
-      {"random sphere 2000", coords(test::on_sphere<3>(2000, 3))},
-      {"fibonacci sphere 3000", coords(sphere_points(Vec<3>::Constant(0.5), 0.4, 3000))},
+      {"uniform 5000", test::coords(test::uniform<3>(5000, 1))},
+      {"clustered 5000", test::coords(test::clustered<3>(5000, 2))},
+      {"random sphere 2000", test::coords(test::on_sphere<3>(2000, 3))},
+      {"fibonacci sphere 3000", test::coords(sphere_points(Vec<3>::Constant(0.5), 0.4, 3000))},
       {"lattice 10^3", lattice(10)},
       {"jittered lattice 7^3", jittered},
       {"one sphere", on_one_sphere()},
@@ -82,7 +78,7 @@ TEST(VoronoiEdges3d, BothMethodsGiveCgalsEdges) {
 TEST(VoronoiEdges3d, AClusterFarBelowTheRootsScaleStaysCheap) {
   // 200 sites 1e-6 across and four 1e7 away: the cluster, seen from afar, is a long list the
   // loose bound cannot shorten, and is cut by dominance instead of splitting down to the far rule.
-  std::vector<Vec<3>> sites = coords(test::uniform<3>(200, 4));
+  std::vector<Vec<3>> sites = test::coords(test::uniform<3>(200, 4));
   for (Vec<3>& p : sites) p *= 1e-6;
   for (const Vec<3>& far :
        {Vec<3>(1e7, 0, 0), Vec<3>(0, 1e7, 0), Vec<3>(0, 0, 1e7), Vec<3>(1e7, 1e7, 1e7)})
@@ -95,7 +91,7 @@ TEST(VoronoiEdges3d, AClusterFarBelowTheRootsScaleStaysCheap) {
 TEST(VoronoiEdges3d, TheOctreeFindsEdgesOutsideATightRoot) {
   // Sites on the root's faces and corners: hull tetrahedra have their circumcentres far outside
   // (or on the boundary), where only the sites whose cells cross it decide them.
-  for (const auto& sites : {lattice(5), coords(test::uniform<3>(2000, 7))}) {
+  for (const auto& sites : {lattice(5), test::coords(test::uniform<3>(2000, 7))}) {
     Vec<3> lo = sites[0], hi = sites[0];
     for (const Vec<3>& x : sites) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
     const Cube<3> tight{lo, (hi - lo).maxCoeff()};

@@ -64,7 +64,7 @@ TYPED_TEST(NeighboursTest, EqualABruteForceAdjacencyTestOverAllLeaves) {
 
 /// A random tree whose leaf levels differ sharply between neighbours.
 template <int D>
-Tree<D> random_tree(unsigned seed, int splits) {
+Tree<D> graded_tree(unsigned seed, int splits) {
   Tree<D> t(Vec<D>::Zero(), 1.0);
   std::mt19937_64 rng(seed);
   for (int s = 0; s < splits; ++s) {
@@ -80,7 +80,7 @@ Tree<D> random_tree(unsigned seed, int splits) {
 TYPED_TEST(NeighboursTest, AdjacencyEqualsTheWalkFromTheRoot) {
   constexpr int D = TypeParam::value;
   for (unsigned seed : {4u, 5u, 6u}) {
-    const Tree<D> t = random_tree<D>(seed, D == 2 ? 400 : 150);
+    const Tree<D> t = graded_tree<D>(seed, D == 2 ? 400 : 150);
     const LeafAdjacency<D> adjacency(t);
     ASSERT_EQ(adjacency.size(), t.leaves().size());
     std::vector<NodeId> walk;
@@ -106,7 +106,7 @@ TYPED_TEST(NeighboursTest, AdjacencyEqualsTheWalkFromTheRoot) {
 TYPED_TEST(NeighboursTest, FaceAdjacencyOfWantedLeavesEqualsABruteForceFaceTest) {
   constexpr int D = TypeParam::value;
   for (unsigned seed : {7u, 8u}) {
-    const Tree<D> t = random_tree<D>(seed, D == 2 ? 400 : 150);
+    const Tree<D> t = graded_tree<D>(seed, D == 2 ? 400 : 150);
     const auto wanted = [](NodeId leaf) { return index(leaf) % 3 != 0; };
     const LeafAdjacency<D> adjacency(t, Neighbourhood::face, wanted);
     const auto leaves = t.leaves();

@@ -24,10 +24,6 @@ std::vector<std::uint32_t> identity(std::size_t n) {
   return order;
 }
 
-std::vector<Vec<3>> coords(const PointSet<3>& points) {
-  return {points.coords().begin(), points.coords().end()};
-}
-
 /// Every tetrahedron positive with no site strictly inside its sphere, and their volumes add up
 /// to `hull_volume`: a Delaunay tetrahedralisation.
 void expect_delaunay(std::span<const Vec<3>> sites, const Tetrahedralization& t,
@@ -52,7 +48,7 @@ TEST(Tetrahedralization, SameEdgesAsCgalInGeneralPosition) {
       {"fibonacci sphere", sphere_points(Vec<3>::Constant(0.5), 0.4, 3000)}};
   for (const auto& [name, points] : inputs) {
     SCOPED_TRACE(name);
-    const std::vector<Vec<3>> sites = coords(points);
+    const std::vector<Vec<3>> sites = test::coords(points);
     std::vector<std::uint32_t> order = identity(sites.size());
     std::shuffle(order.begin(), order.end(), std::mt19937(7));
     const auto t = delaunay_tetrahedralization(sites, order);
