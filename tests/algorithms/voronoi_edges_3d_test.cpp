@@ -13,6 +13,7 @@
 #include "dim3/generators.h"
 #include "tests/dim3/cgal_delaunay.h"
 #include "tests/point_sets.h"
+#include "tests/scale.h"
 
 namespace cdf {
 namespace {
@@ -53,10 +54,11 @@ TEST(VoronoiEdges3d, BothMethodsGiveCgalsEdges) {
   for (Vec<3>& p : huge) p *= 1e150;
   for (Vec<3>& p : tiny) p *= 1e-150;
   const std::vector<std::pair<std::string, std::vector<Vec<3>>>> inputs = {
-      {"uniform 5000", test::coords(test::uniform<3>(5000, 1))},
-      {"clustered 5000", test::coords(test::clustered<3>(5000, 2))},
-      {"random sphere 2000", test::coords(test::on_sphere<3>(2000, 3))},
-      {"fibonacci sphere 3000", test::coords(sphere_points(Vec<3>::Constant(0.5), 0.4, 3000))},
+      {"uniform", test::coords(test::uniform<3>(test::at_scale(5000), 1))},
+      {"clustered", test::coords(test::clustered<3>(test::at_scale(5000), 2))},
+      {"random sphere", test::coords(test::on_sphere<3>(test::at_scale(2000), 3))},
+      {"fibonacci sphere",
+       test::coords(sphere_points(Vec<3>::Constant(0.5), 0.4, test::at_scale(3000)))},
       {"lattice 10^3", lattice(10)},
       {"jittered lattice 7^3", jittered},
       {"one sphere", on_one_sphere()},

@@ -8,6 +8,7 @@
 
 #include "core/refine.h"
 #include "tests/point_sets.h"
+#include "tests/scale.h"
 
 namespace cdf::test {
 namespace {
@@ -27,7 +28,8 @@ PointSet<D> with_objects(const PointSet<D>& pts, std::uint32_t objects, unsigned
 }
 
 /// Every sub-box's minimum, largest corner value and whether its corners' nearest points (the
-/// first candidate at the minimum) have different objects, against a scan over the candidates.
+/// first candidate at the minimum) have different objects, against a scan over the candidates,
+/// in every leaf (every fifth under the sanitizers).
 template <int D>
 void expect_brute_force(const PointSet<D>& pts, int parts) {
   RefineOptions options;
@@ -37,7 +39,9 @@ void expect_brute_force(const PointSet<D>& pts, int parts) {
   LeafSampler<D> sampler(f, parts);
   std::vector<double> edges[D];
   for (auto& e : edges) e.resize(parts + 1);
-  for (const NodeId leaf : f.tree().leaves()) {
+  const std::vector<NodeId> leaves = f.tree().leaves();
+  for (std::size_t k = 0; k < leaves.size(); k += scale_divisor) {
+    const NodeId leaf = leaves[k];
     const auto candidates = f.candidates(leaf);
     if (candidates.empty()) continue;
     sampler.sample(leaf, candidates);

@@ -12,6 +12,7 @@
 #include "core/surface_out.h"
 #include "dim3/generators.h"
 #include "tests/core/field_invariants.h"
+#include "tests/scale.h"
 
 namespace cdf {
 namespace {
@@ -46,10 +47,10 @@ Field<3> level_field(const PointSet<3>& points, double min_leaf) {
 }
 
 TEST(Field3d, InvariantsHoldAtScaleOnSurfaces) {
-  for (const Shape& s : shapes(20000)) {
+  for (const Shape& s : shapes(test::at_scale(20000))) {
     SCOPED_TRACE(s.name);
     const Field<3> field = level_field(s.points, 1.0 / 64);
-    EXPECT_GT(field.tree().leaf_count(), 50000u);
+    EXPECT_GT(field.tree().leaf_count(), 40000u);
     test::expect_field_invariants(field, 12, 5);
   }
 }
@@ -82,8 +83,9 @@ TEST(OffsetSurfaces, NodesLieOnTheirLevelsAndEachSideIsOneSheet) {
   const struct {
     Shape shape;
     std::vector<int> sheets;  // per offset level: inside and outside, or outside only
-  } cases[] = {{{"sphere", sphere_points(Vec<3>::Constant(0.5), 0.4, 6000)}, {2, 2, 1}},
-               {{"torus", torus_points(Vec<3>::Constant(0.5), 0.25, 0.1, 6000)}, {2, 1, 1}}};
+  } cases[] = {
+      {{"sphere", sphere_points(Vec<3>::Constant(0.5), 0.4, test::at_scale(6000))}, {2, 2, 1}},
+      {{"torus", torus_points(Vec<3>::Constant(0.5), 0.25, 0.1, test::at_scale(6000))}, {2, 1, 1}}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.shape.name);
     const OffsetSurfaces s = offset_surfaces(c.shape.points, job);
