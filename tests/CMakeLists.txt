@@ -23,11 +23,6 @@ target_link_libraries(cdf_vdb_tests PRIVATE cdf::core cdf::dim3 cdf::vdb OpenVDB
 target_include_directories(cdf_vdb_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(cdf_vdb_tests DISCOVERY_TIMEOUT 60)
 
-# Under the sanitizers the tests at scale run smaller (tests/scale.h).
-if(CDF_SANITIZE)
-  target_compile_definitions(cdf_tests PRIVATE CDF_TESTS_SANITIZED)
-endif()
-
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:cdfmesh>)
 
 # VTK's Python module comes with Debian's python3-vtk9, for the system interpreter.

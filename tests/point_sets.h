@@ -88,10 +88,9 @@ PointSet<D> lattice(int k) {
 template <int D>
 PointSet<D> two_objects(int n, unsigned seed) {
   const PointSet<D> base = uniform<D>(n, seed);
-  std::vector<Vec<D>> pts(base.coords().begin(), base.coords().end());
   std::vector<std::uint32_t> objects(n);
   for (int k = 0; k < n; ++k) objects[k] = k < n / 2 ? 0 : 1;
-  return PointSet<D>(std::move(pts), std::move(objects));
+  return PointSet<D>(coords(base), std::move(objects));
 }
 
 }  // namespace cdf::test

@@ -6,7 +6,8 @@
 
 namespace cdf::test {
 
-#ifdef CDF_TESTS_SANITIZED
+// The compiler defines __SANITIZE_ADDRESS__ under -fsanitize=address.
+#ifdef __SANITIZE_ADDRESS__
 inline constexpr int scale_divisor = 5;
 #else
 inline constexpr int scale_divisor = 1;

@@ -105,7 +105,7 @@ TEST(VoronoiEdges3d, TheOctreeFindsEdgesOutsideATightRoot) {
 
 TEST(VoronoiEdges3d, InputIndicesAndDuplicatesAsCgalSeesThem) {
   const PointSet<3> base = test::clustered<3>(3000, 11);
-  std::vector<Vec<3>> distinct(base.coords().begin(), base.coords().end());
+  const std::vector<Vec<3>> distinct = test::coords(base);
   // Every tenth site again, later in the input: its edges must name the first copy.
   std::vector<Vec<3>> sites = distinct;
   for (std::size_t i = 0; i < distinct.size(); i += 10) sites.push_back(distinct[i]);

@@ -23,8 +23,7 @@ PointSet<D> with_objects(const PointSet<D>& pts, std::uint32_t objects, unsigned
   std::mt19937_64 rng(seed);
   std::vector<std::uint32_t> object(pts.size());
   for (auto& o : object) o = static_cast<std::uint32_t>(rng() % objects);
-  return PointSet<D>(std::vector<Vec<D>>(pts.coords().begin(), pts.coords().end()),
-                     std::move(object));
+  return PointSet<D>(coords(pts), std::move(object));
 }
 
 /// Every sub-box's minimum, largest corner value and whether its corners' nearest points (the

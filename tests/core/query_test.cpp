@@ -19,7 +19,7 @@ template <int D>
 void expect_brute_force_answers(const PointSet<D>& pts, const Field<D>& f, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-0.25, 1.25);
-  std::vector<Vec<D>> probes(pts.coords().begin(), pts.coords().end());
+  std::vector<Vec<D>> probes = coords(pts);
   for (int s = 0; s < 400; ++s) {
     Vec<D> x;
     for (int i = 0; i < D; ++i) x[i] = u(rng);
