@@ -71,6 +71,7 @@ NodeId child_towards(const Tree<D>& tree, NodeId n, const std::array<std::uint64
 /// leaves along that face. A few steps per face, not a walk over the whole closed box.
 template <int D>
 void face_neighbours(const Tree<D>& tree, NodeId leaf, std::vector<NodeId>& out) {
+  if (leaf == Tree<D>::root()) return;  // it has no ancestors, and no neighbours either
   const Node<D>& nd = tree.node(leaf);
   const std::uint64_t side = Tree<D>::cells(nd.level), full = Tree<D>::cells(0);
   // The leaf's ancestors, root first. The descent to the cell across a face passes through

@@ -113,11 +113,12 @@ class PointGrid {
     ids_ = std::move(sorted);
     const int rows = cells_.count(1);
     column_begin_.assign(std::size_t(cells_.count(0)) * (rows + 1), 0);
-    for (int x = 0; x < cells_.count(0); ++x)
+    for (int x = 0; x < cells_.count(0); ++x) {
       for (int y = 0; y < rows; ++y) {
         const std::size_t cell = cells_.index(x, y), at = std::size_t(x) * (rows + 1) + y;
         column_begin_[at + 1] = column_begin_[at] + (begin_[cell + 1] - begin_[cell]);
       }
+    }
     head_.assign(cells_.size(), none);
     added_.clear();
     held_ = ids.empty() ? Box<2>{Vec<2>::Zero(), Vec<2>::Zero()} : Box<2>::around(xy_, ids);
