@@ -86,7 +86,9 @@ void cgal_delaunay(benchmark::State& state, const std::string& kind) {
 const bool registered = [] {
   for (const std::string kind : {"uniform", "graded"}) {
     auto add = [&](const std::string& code, auto fn) {
-      benchmark::RegisterBenchmark(("BM_Voronoi/" + code + "/" + kind).c_str(), fn, kind)
+      std::string name = "BM_Voronoi/";
+      name.append(code).append("/").append(kind);
+      benchmark::RegisterBenchmark(name.c_str(), fn, kind)
           ->RangeMultiplier(10)
           ->Range(1000, 1000000)
           ->Unit(benchmark::kMillisecond)

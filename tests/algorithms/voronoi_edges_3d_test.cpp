@@ -126,6 +126,7 @@ TEST(VoronoiEdges3d, RefusesTooFewFlatOrOutsideSites) {
   const std::vector<Vec<3>> three = {Vec<3>(0, 0, 0), Vec<3>(1, 0, 0), Vec<3>(0, 1, 0),
                                      Vec<3>(0, 1, 0)};
   std::vector<Vec<3>> flat;
+  flat.reserve(30);
   for (int k = 0; k < 30; ++k) flat.emplace_back(k % 6, k / 6, 2.0);
   const std::vector<Vec<3>> four = {Vec<3>(0, 0, 0), Vec<3>(1, 0, 0), Vec<3>(0, 1, 0),
                                     Vec<3>(0, 0, 1)};

@@ -82,6 +82,7 @@ TEST(VoronoiMesh, AClusterDoublesCannotOrderFromAfarStaysCheap) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(0, 1);
   std::vector<Vec<2>> sites;
+  sites.reserve(104);
   for (int i = 0; i < 100; ++i) sites.push_back(1e-9 * Vec<2>(unit(rng), unit(rng)));
   for (const Vec<2>& far :
        {Vec<2>(4.5e9, 4.5e9), Vec<2>(4.5e9, 5.5e9), Vec<2>(5.5e9, 5.5e9), Vec<2>(5.5e9, 4.5e9)})

@@ -54,20 +54,22 @@ Field<D> level_field(const PointSet<D>& pts, double min_leaf, int subsamples, bo
 
 TYPED_TEST(FieldTest, VoronoiRefinementHoldsTheInvariants) {
   constexpr int D = TypeParam::value;
-  for (const auto& [name, pts] : inputs<D>())
+  for (const auto& [name, pts] : inputs<D>()) {
     for (int subsamples : {1, 3}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       expect_field_invariants(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples), 40, 1);
     }
+  }
 }
 
 TYPED_TEST(FieldTest, LevelRefinementHoldsTheInvariants) {
   constexpr int D = TypeParam::value;
-  for (const auto& [name, pts] : inputs<D>())
+  for (const auto& [name, pts] : inputs<D>()) {
     for (int subsamples : {1, 2, 5}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       expect_field_invariants(level_field(pts, D == 2 ? 0.01 : 0.05, subsamples), 30, 2);
     }
+  }
 }
 
 TYPED_TEST(FieldTest, ObjectRefinementSeparatesObjects) {
@@ -95,7 +97,7 @@ TYPED_TEST(FieldTest, TwentyThousandPoints) {
 
 TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
   constexpr int D = TypeParam::value;
-  for (const auto& [name, pts] : inputs<D>())
+  for (const auto& [name, pts] : inputs<D>()) {
     for (int subsamples : {1, 2, 3, 5}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       for (const Field<D>& down : {voronoi_field(pts, D == 2 ? 0.02 : 0.1, subsamples),
@@ -103,6 +105,7 @@ TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
         expect_same_field(compute_surface_out(pts, Tree<D>(down.tree()), subsamples), down);
       }
     }
+  }
 }
 
 /// A narrowed field against brute force on sampled leaves: dmin2 exact, dmax2 an upper bound no
@@ -142,7 +145,7 @@ std::size_t expect_narrowed_field(const Field<D>& field, unsigned seed) {
 
 TYPED_TEST(FieldTest, NarrowedFieldKeepsEveryNearestPoint) {
   constexpr int D = TypeParam::value;
-  for (const auto& [name, pts] : inputs<D>())
+  for (const auto& [name, pts] : inputs<D>()) {
     for (int subsamples : {1, 2, 3}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       expect_narrowed_field(voronoi_field(pts, D == 2 ? 0.01 : 0.1, subsamples, true), 5);
@@ -155,6 +158,7 @@ TYPED_TEST(FieldTest, NarrowedFieldKeepsEveryNearestPoint) {
         EXPECT_LT(2 * narrowed, full);
       }
     }
+  }
 }
 
 TYPED_TEST(FieldTest, CoincidentPointsDoNotDriveRefinement) {

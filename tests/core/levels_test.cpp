@@ -15,10 +15,10 @@ TEST(LevelsTest, ListsGetTheSurfaceAsLevelZero) {
 TEST(LevelsTest, GeometricSpacing) {
   const auto l = parse_levels("geom:0.005,1.1,20");
   ASSERT_EQ(l.size(), 21u);
+  EXPECT_EQ(l[0], 0);
   EXPECT_EQ(l[1], 0.005);
   for (std::size_t k = 2; k < l.size(); ++k)
-    EXPECT_NEAR((l[k] - l[k - 1]) / (l[k - 1] - l[k - 2] + (k == 2 ? l[0] : 0.0)),
-                k == 2 ? 1.1 : 1.1, 1e-9);
+    EXPECT_NEAR((l[k] - l[k - 1]) / (l[k - 1] - l[k - 2]), 1.1, 1e-9);
 }
 
 TEST(LevelsTest, BadLevelsAreRejected) {

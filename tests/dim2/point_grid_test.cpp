@@ -104,9 +104,10 @@ TEST(PointGrid, VisitsEveryPointInABox) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-1, 1), size(0, 0.5);
   std::vector<Vec<2>> xy;
+  xy.reserve(500);
   for (int i = 0; i < 500; ++i) xy.push_back((i % 9 == 0 ? 2.0 : 1.0) * Vec<2>(u(rng), u(rng)));
-  std::vector<std::uint32_t> ids;
-  for (std::uint32_t i = 0; i < 400; ++i) ids.push_back(i);
+  std::vector<std::uint32_t> ids(400);
+  std::iota(ids.begin(), ids.end(), 0u);
   PointGrid grid(xy, ids);
   for (std::uint32_t id = 400; id < 450; ++id) {
     grid.insert(id);

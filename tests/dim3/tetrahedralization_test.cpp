@@ -93,6 +93,7 @@ TEST(Tetrahedralization, CoSphericalAndCoplanarNeighbours) {
   // The 8 corners of a cube and its centre, then points on the cube's faces (co-planar with
   // hull faces, on circumcircles) and on its edges.
   std::vector<Vec<3>> sites;
+  sites.reserve(14);
   for (int k = 0; k < 8; ++k) sites.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
   sites.emplace_back(0.5, 0.5, 0.5);
   sites.emplace_back(0.5, 0.5, 0);
@@ -125,8 +126,8 @@ TEST(Tetrahedralization, NearlyDegenerateInputsGetAValidOne) {
   // sites on three planes through the cube (co-planar subsets) and its corners, and a lattice
   // far from the origin.
   std::vector<Vec<3>> jittered, planes, far;
-  for (int x = 0; x < 5; ++x)
-    for (int y = 0; y < 5; ++y)
+  for (int x = 0; x < 5; ++x) {
+    for (int y = 0; y < 5; ++y) {
       for (int z = 0; z < 5; ++z) {
         Vec<3> p(x, y, z);
         if (rng() % 3 == 0) {
@@ -137,6 +138,8 @@ TEST(Tetrahedralization, NearlyDegenerateInputsGetAValidOne) {
         // Steps of 2^-10 at 1e9 are exact: an exactly co-spherical lattice at a large offset.
         far.push_back(Vec<3>(1e9, -1e9, 3e9) + Vec<3>(x, y, z) / 1024);
       }
+    }
+  }
   std::uniform_real_distribution<double> u(0, 1);
   for (int k = 0; k < 600; ++k) {
     const double a = u(rng), b = u(rng);
@@ -157,7 +160,11 @@ TEST(Tetrahedralization, NearlyDegenerateInputsGetAValidOne) {
 
 TEST(Tetrahedralization, CoplanarSitesHaveNone) {
   std::vector<Vec<3>> sites;
-  for (int k = 0; k < 20; ++k) sites.emplace_back(k % 5, k / 5, 0.25 * (k % 5) + 0.5 * (k / 5));
+  sites.reserve(20);
+  for (int k = 0; k < 20; ++k) {
+    const int column = k % 5, row = k / 5;
+    sites.emplace_back(column, row, 0.25 * column + 0.5 * row);
+  }
   EXPECT_FALSE(delaunay_tetrahedralization(sites, identity(sites.size())));
   const std::vector<Vec<3>> line = {Vec<3>(0, 0, 0), Vec<3>(1, 1, 1), Vec<3>(2, 2, 2),
                                     Vec<3>(0, 0, 1)};
