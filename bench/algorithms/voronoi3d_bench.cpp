@@ -77,8 +77,9 @@ void cgal_delaunay(benchmark::State& state, const std::string& kind) {
 const bool registered = [] {
   for (const std::string kind : {"uniform", "clustered", "sphere"}) {
     auto add = [&](const std::string& code, auto fn, auto... method) {
-      benchmark::RegisterBenchmark(("BM_Voronoi3d/" + code + "/" + kind).c_str(), fn, kind,
-                                   method...)
+      std::string name = "BM_Voronoi3d/";
+      name.append(code).append("/").append(kind);
+      benchmark::RegisterBenchmark(name.c_str(), fn, kind, method...)
           ->RangeMultiplier(10)
           ->Range(1000, kind == "sphere" ? 10000 : 1000000)
           ->Unit(benchmark::kMillisecond)

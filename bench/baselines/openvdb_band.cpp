@@ -9,7 +9,8 @@
 namespace cdf::bench {
 namespace {
 
-/// The particle list interface ParticlesToLevelSet reads.
+/// The particle list interface ParticlesToLevelSet reads: its names are OpenVDB's.
+// NOLINTBEGIN(readability-identifier-naming)
 struct Particles {
   const std::vector<Vec<3>>& points;
   using PosType = openvdb::Vec3R;
@@ -22,6 +23,7 @@ struct Particles {
     r = 0;
   }
 };
+// NOLINTEND(readability-identifier-naming)
 
 }  // namespace
 
