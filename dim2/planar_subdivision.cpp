@@ -77,8 +77,12 @@ class Subdivision {
   }
 
  private:
-  std::uint32_t origin(std::uint32_t h) const { return h & 1 ? edges_[h / 2].b : edges_[h / 2].a; }
-  std::uint32_t dest(std::uint32_t h) const { return origin(h ^ 1); }
+  // Forced inline, as next() is: GCC kept the three out of line in the large functions that call
+  // them most, a call per step of every face walk and angular sort (1% of a case's instructions).
+  [[gnu::always_inline]] std::uint32_t origin(std::uint32_t h) const {
+    return h & 1 ? edges_[h / 2].b : edges_[h / 2].a;
+  }
+  [[gnu::always_inline]] std::uint32_t dest(std::uint32_t h) const { return origin(h ^ 1); }
   double length2(const MeshEdge& e) const { return dist2<2>(xy_[e.a], xy_[e.b]); }
   bool lexicographically_less(std::uint32_t u, std::uint32_t v) const {
     return std::tie(xy_[u].x(), xy_[u].y()) < std::tie(xy_[v].x(), xy_[v].y());
@@ -390,7 +394,7 @@ class Subdivision {
   }
 
   /// The half-edge after h along its face (the face on h's left).
-  std::uint32_t next(std::uint32_t h) const {
+  [[gnu::always_inline]] std::uint32_t next(std::uint32_t h) const {
     const std::uint32_t v = dest(h);
     // The half-edge before h's twin around v, cyclically: by a mask, where a ternary compiled
     // to a branch on where the twin stands, which is unpredictable.
