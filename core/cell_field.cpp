@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace cdf {
 
@@ -10,9 +12,8 @@ template <int D>
 CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, int subsamples)
     : points_(points), tree_(tree), parts_(subsamples) {
   assert(subsamples >= 1 && subsamples <= max_subsamples);
-  std::size_t boxes = 1;
-  for (int i = 0; i < D; ++i) boxes *= std::size_t(parts_);
-  best_.resize(boxes);
+  // Every sub-box's bound is kept only for one or two parts; from three on a search skips most.
+  if (parts_ <= 2) best_.resize(std::size_t{1} << (D * (parts_ - 1)));
   edges_.resize(std::size_t(D) * (parts_ + 1));
   terms_.resize(std::size_t(D) * parts_);
   grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
@@ -25,7 +26,8 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
   const int stride = parts_ + 1;
   for (int i = 0; i < D; ++i) tree_.sub_edges(cell, i, parts_, &edges_[std::size_t(i) * stride]);
   mind2_.resize(in.size());
-  // The common splits get a loop the compiler can unroll; any other count takes the general one.
+  // One or two parts: every sub-box, in a loop the compiler unrolls. From three on, most
+  // sub-boxes cannot hold the maximum and are skipped, as in a split (pruned_bound).
   CellBounds b;
   switch (parts_) {
     case 1:
@@ -34,11 +36,8 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
     case 2:
       b = bound<2>(in);
       break;
-    case 3:
-      b = bound<3>(in);
-      break;
     default:
-      b = bound<0>(in);
+      b = pruned_cell_bounds(in);
       break;
   }
   const std::size_t start = out.size();
@@ -55,8 +54,7 @@ CellBounds CellEvaluator<D>::evaluate(const Node<D>& cell, std::span<const Point
 template <int D>
 template <int N>
 CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
-  const int n = N > 0 ? N : parts_;
-  const int stride = n + 1;
+  constexpr int n = N, stride = n + 1;
   double* best = best_.data();
   double* terms = terms_.data();
   std::fill(best_.begin(), best_.end(), std::numeric_limits<double>::infinity());
@@ -251,125 +249,184 @@ void CellEvaluator<D>::children(const Node<D>& parent, std::span<const PointId> 
 }
 
 template <int D>
-void CellEvaluator<D>::grid_coordinates(std::span<const PointId> in, int n) {
-  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
-  if (columns_.rows() < k) columns_.resize(k, D + D * 2 * n);
+void CellEvaluator<D>::grid_coordinates(std::span<const PointId> in, int m) {
+  const Eigen::Index k = static_cast<Eigen::Index>(in.size()), columns = D + D * m;
+  if (columns_.rows() < k || columns_.cols() < columns)
+    columns_.resize(std::max(k, columns_.rows()), std::max(columns, columns_.cols()));
   // One column per quantity, one row per candidate: every step on them is a loop over the
   // candidates that vectorises.
   for (Eigen::Index c = 0; c < k; ++c)
     for (int i = 0; i < D; ++i) columns_(c, i) = points_[in[c]][i];
 }
 
+namespace {
+
+/// The candidates' farthest-end distances to each part of each axis of an m-part grid, as
+/// columns after their coordinates (CellEvaluator::grid_coordinates), each filled when first
+/// asked for: only the sub-boxes computed exactly need theirs.
 template <int D>
-void CellEvaluator<D>::grid_column(int i, int j, int n, Eigen::Index k) {
-  const int m = 2 * n;
-  const double* e = &grid_edges_[std::size_t(i) * (m + 1)];
-  const auto p = columns_.col(i).head(k);
-  columns_.col(D + i * m + j).head(k) = (p - e[j]).max(e[j + 1] - p).square();
+class GridTerms {
+ public:
+  /// @param edges D rows of m + 1 part edges
+  GridTerms(Eigen::ArrayXXd& columns, const double* edges, int m, Eigen::Index k)
+      : columns_(columns), edges_(edges), m_(m), k_(k) {}
+
+  /// The edges of axis i, from part `first` on.
+  const double* edges(int i, int first) const { return edges_ + std::size_t(i) * (m_ + 1) + first; }
+
+  // Forced inline: GCC left it out of line here, which cost a split a tenth more.
+  [[gnu::always_inline]] auto operator()(int i, int j) {
+    if (!filled_[i * m_ + j]) {
+      const double* e = edges(i, 0);
+      const auto p = columns_.col(i).head(k_);
+      columns_.col(D + i * m_ + j).head(k_) = (p - e[j]).max(e[j + 1] - p).square();
+      filled_[i * m_ + j] = true;
+    }
+    return columns_.col(D + i * m_ + j).head(k_);
+  }
+
+ private:
+  Eigen::ArrayXXd& columns_;
+  const double* edges_;
+  int m_;
+  Eigen::Index k_;
+  std::array<bool, std::size_t{D} * 2 * CellEvaluator<D>::max_subsamples> filled_{};
+};
+
+/// The subsampled bound of the box made of parts offset[i] to offset[i] + n - 1 along each axis
+/// i of the grid: the largest of its sub-boxes' bounds, each a minimum over the candidates.
+/// Any one candidate's farthest-corner distance bounds a sub-box's from above, so `seed`, one of
+/// the candidates, gives every sub-box an upper bound; sub-boxes are computed exactly from the
+/// largest upper bound down, and once the largest exact value so far reaches the next upper
+/// bound, no remaining sub-box can raise the maximum. Whatever the order, the result is the
+/// largest exact value: the order only decides how soon the search stops. `frontier` is scratch.
+template <int D>
+double pruned_bound(GridTerms<D>& terms, const std::array<int, D>& offset, int n,
+                    const Vec<D>& seed, std::vector<std::pair<double, std::uint32_t>>& frontier) {
+  assert(n >= 2 && n <= 255);
+  // Per axis, the seed's terms, and the parts of its two largest.
+  constexpr int most = CellEvaluator<D>::max_subsamples;
+  std::array<std::array<double, most>, D> to_seed;
+  std::array<int, D> first, second;
+  for (int i = 0; i < D; ++i) {
+    const double* e = terms.edges(i, offset[i]);
+    first[i] = 0;
+    second[i] = -1;
+    for (int j = 0; j < n; ++j) {
+      to_seed[i][j] = axis_max_dist2(seed[i], e[j], e[j + 1]);
+      if (j == 0) continue;
+      if (to_seed[i][j] > to_seed[i][first[i]]) {
+        second[i] = first[i];
+        first[i] = j;
+      } else if (second[i] < 0 || to_seed[i][j] > to_seed[i][second[i]]) {
+        second[i] = j;
+      }
+    }
+  }
+  // Summed in axis order, as the exact pass sums the seed's own row.
+  const auto upper = [&](const std::array<int, D>& part) {
+    double u = to_seed[0][part[0]] + to_seed[1][part[1]];
+    if constexpr (D == 3) u += to_seed[2][part[2]];
+    return u;
+  };
+  const auto exact = [&](const std::array<int, D>& part) {
+    if constexpr (D == 2)
+      return (terms(0, offset[0] + part[0]) + terms(1, offset[1] + part[1])).minCoeff();
+    else
+      return (terms(0, offset[0] + part[0]) + terms(1, offset[1] + part[1]) +
+              terms(2, offset[2] + part[2]))
+          .minCoeff();
+  };
+  // The sub-box of every axis's largest term has the largest upper bound (rounding is
+  // monotonic), and the next largest is that box moved to one axis's second largest term:
+  // usually the first exact value already reaches it.
+  double largest = exact(first);
+  double next = 0;
+  for (int i = 0; i < D; ++i) {
+    std::array<int, D> part = first;
+    part[i] = second[i];
+    next = std::max(next, upper(part));
+  }
+  if (!(next > largest)) return largest;
+  // Otherwise the sub-boxes in decreasing order of their upper bounds, from a heap of their
+  // ranks along the axes (a byte each; rank r of axis i is its part by_term[i][r]). Raising a
+  // rank keeps the bound or lowers it, so a sub-box enters when the one before it along its
+  // first nonzero rank leaves: each enters once, never before one with a larger bound. The
+  // first is computed again, which keeps the order's argument whole.
+  std::array<std::array<std::uint8_t, most>, D> by_term;
+  for (int i = 0; i < D; ++i) {
+    for (int j = 0; j < n; ++j) {
+      int at = j;  // an insertion sort: a few parts
+      for (; at > 0 && to_seed[i][by_term[i][at - 1]] < to_seed[i][j]; --at)
+        by_term[i][at] = by_term[i][at - 1];
+      by_term[i][at] = static_cast<std::uint8_t>(j);
+    }
+  }
+  const auto rank = [](std::uint32_t ranks, int i) { return int(ranks >> (8 * i) & 255); };
+  const auto parts = [&](std::uint32_t ranks) {
+    std::array<int, D> part;
+    for (int i = 0; i < D; ++i) part[i] = by_term[i][rank(ranks, i)];
+    return part;
+  };
+  frontier.assign(1, {upper(parts(0)), 0});
+  while (!frontier.empty() && frontier.front().first > largest) {
+    std::pop_heap(frontier.begin(), frontier.end());
+    const std::uint32_t ranks = frontier.back().second;
+    frontier.pop_back();
+    largest = std::max(largest, exact(parts(ranks)));
+    for (int i = 0; i < D; ++i) {
+      if (rank(ranks, i) + 1 < n) {
+        const std::uint32_t after = ranks + (std::uint32_t{1} << (8 * i));
+        frontier.emplace_back(upper(parts(after)), after);
+        std::push_heap(frontier.begin(), frontier.end());
+      }
+      if (rank(ranks, i) != 0) break;
+    }
+  }
+  return largest;
 }
+
+}  // namespace
 
 template <int D>
 std::array<double, Dim<D>::children> CellEvaluator<D>::pruned_bounds(std::span<const PointId> in,
                                                                      int n) {
   const int m = 2 * n;
-  const Eigen::Index k = static_cast<Eigen::Index>(in.size());
-  grid_coordinates(in, n);
-  // Only the columns of the sub-boxes computed exactly are filled, when first needed.
-  std::array<bool, std::size_t{D} * 2 * max_subsamples> filled{};
-  auto term = [&](int i, int j) {
-    if (!filled[i * m + j]) {
-      grid_column(i, j, n, k);
-      filled[i * m + j] = true;
-    }
-    return columns_.col(D + i * m + j).head(k);
-  };
-  // A child's bound is the largest of its sub-boxes' bounds, each a minimum over the candidates.
-  // Any one candidate's farthest-corner distance bounds a sub-box's from above, so the child's
-  // seed (its loose bound's minimiser) gives every sub-box an upper bound; sub-boxes are
-  // computed exactly from the largest upper bound down, and once the largest exact value so far
-  // reaches the next upper bound, no remaining sub-box can raise the maximum. Whatever the order,
-  // the result is the largest exact value: the order only decides how soon the search stops.
-  assert(n >= 2);
-  const int boxes = D == 2 ? n * n : n * n * n;
-  const auto exact = [&](const std::array<int, D>& j) {
-    if constexpr (D == 2)
-      return (term(0, j[0]) + term(1, j[1])).minCoeff();
-    else
-      return (term(0, j[0]) + term(1, j[1]) + term(2, j[2])).minCoeff();
-  };
+  grid_coordinates(in, m);
+  // The children share the parent's grid, and children on one side of an axis its columns there.
+  GridTerms<D> terms(columns_, grid_edges_.data(), m, static_cast<Eigen::Index>(in.size()));
   std::array<double, Dim<D>::children> dmax2;
-  std::array<std::array<double, max_subsamples>, D> seed;
   for (int c = 0; c < Dim<D>::children; ++c) {
-    // Per axis, the seed's terms on the child's side, and the parts of its two largest.
-    std::array<int, D> offset, first, second;
-    for (int i = 0; i < D; ++i) {
-      offset[i] = (c >> i & 1) * n;
-      const double* e = &grid_edges_[std::size_t(i) * (m + 1) + offset[i]];
-      first[i] = 0;
-      second[i] = -1;
-      for (int j = 0; j < n; ++j) {
-        seed[i][j] = axis_max_dist2(points_[seeds_[c]][i], e[j], e[j + 1]);
-        if (j == 0) continue;
-        if (seed[i][j] > seed[i][first[i]]) {
-          second[i] = first[i];
-          first[i] = j;
-        } else if (second[i] < 0 || seed[i][j] > seed[i][second[i]]) {
-          second[i] = j;
-        }
-      }
-    }
-    // Summed in axis order, as the exact pass sums the seed's own row.
-    const auto upper = [&](int j0, int j1, int j2) {
-      double u = seed[0][j0] + seed[1][j1];
-      if constexpr (D == 3) u += seed[2][j2];
-      return u;
-    };
-    const auto at = [&](const std::array<int, D>& j) {
-      std::array<int, D> g;
-      for (int i = 0; i < D; ++i) g[i] = offset[i] + j[i];
-      return g;
-    };
-    // The sub-box of every axis's largest term has the largest upper bound (rounding is
-    // monotonic), and the next largest is that box moved to one axis's second largest term:
-    // usually the first exact value already reaches it.
-    double largest = exact(at(first));
-    double next = 0;
-    for (int i = 0; i < D; ++i) {
-      std::array<int, D> j = first;
-      j[i] = second[i];
-      next = std::max(next, upper(j[0], j[1], j[D - 1]));
-    }
-    if (next > largest) {
-      // Sub-box (j0, j1[, j2]) is best_[j0 + n * (j1 + n * j2)]; the first one is done.
-      int box = 0;
-      for (int j2 = 0; j2 < (D == 3 ? n : 1); ++j2)
-        for (int j1 = 0; j1 < n; ++j1)
-          for (int j0 = 0; j0 < n; ++j0, ++box) best_[box] = upper(j0, j1, j2);
-      int done = first[0] + n * first[1];
-      if constexpr (D == 3) done += n * n * first[2];
-      best_[done] = -std::numeric_limits<double>::infinity();
-      // The largest upper bound left, by a scan each time: one or two more sub-boxes are
-      // usually computed, far fewer steps than sorting them all.
-      for (;;) {
-        int top = 0;
-        double top_bound = best_[0];
-        for (int b = 1; b < boxes; ++b) {  // branch-free: the running maximum is unpredictable
-          const bool higher = best_[b] > top_bound;
-          top = higher ? b : top;
-          top_bound = higher ? best_[b] : top_bound;
-        }
-        if (!(top_bound > largest)) break;
-        best_[top] = -std::numeric_limits<double>::infinity();
-        std::array<int, D> t;
-        t[0] = top % n;
-        t[1] = top / n % n;
-        if constexpr (D == 3) t[2] = top / (n * n);
-        largest = std::max(largest, exact(at(t)));
-      }
-    }
-    dmax2[c] = largest;
+    std::array<int, D> offset;
+    for (int i = 0; i < D; ++i) offset[i] = (c >> i & 1) * n;
+    dmax2[c] = pruned_bound<D>(terms, offset, n, points_[seeds_[c]], frontier_);
   }
   return dmax2;
+}
+
+template <int D>
+CellBounds CellEvaluator<D>::pruned_cell_bounds(std::span<const PointId> in) {
+  const int n = parts_, stride = n + 1;
+  // mind2_ and dmin2 as bound() computes them, and the first minimiser of the loose bound.
+  double dmin2 = std::numeric_limits<double>::infinity();
+  double loose = std::numeric_limits<double>::infinity();
+  PointId seed = in.front();
+  for (std::size_t c = 0; c < in.size(); ++c) {
+    const Vec<D>& p = points_[in[c]];
+    double near = 0, far = 0;
+    for (int i = 0; i < D; ++i) {
+      const double* e = &edges_[std::size_t(i) * stride];
+      near += axis_min_dist2(p[i], e[0], e[n]);
+      far += axis_max_dist2(p[i], e[0], e[n]);
+    }
+    mind2_[c] = near;
+    dmin2 = std::min(dmin2, near);
+    seed = far < loose ? in[c] : seed;
+    loose = std::min(loose, far);
+  }
+  grid_coordinates(in, n);
+  GridTerms<D> terms(columns_, edges_.data(), n, static_cast<Eigen::Index>(in.size()));
+  return {dmin2, pruned_bound<D>(terms, std::array<int, D>{}, n, points_[seed], frontier_)};
 }
 
 template class CellEvaluator<2>;

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/point_set.h"
@@ -118,9 +120,12 @@ class CellEvaluator {
   }
 
  private:
-  /// dmin2, dmax2 and mind2_ over `in`, for N parts per axis (0: parts_, not known statically).
+  /// dmin2, dmax2 and mind2_ over `in`, for N = 1 or 2 parts per axis: every sub-box.
   template <int N>
   CellBounds bound(std::span<const PointId> in);
+  /// The same for three or more parts, skipping the sub-boxes that cannot hold the maximum
+  /// (upper bounds from the loose bound's minimiser).
+  CellBounds pruned_cell_bounds(std::span<const PointId> in);
   /// evaluate_children for N parts per axis (0: parts_).
   template <int N>
   void children(const Node<D>& parent, std::span<const PointId> in, ChildLists<D>& out,
@@ -128,19 +133,17 @@ class CellEvaluator {
   /// The children's dmax2 for n parts per axis, skipping the sub-boxes that cannot raise a
   /// child's maximum (upper bounds from each child's loose-bound minimiser, seeds_).
   std::array<double, Dim<D>::children> pruned_bounds(std::span<const PointId> in, int n);
-  /// The columns of the candidates' coordinates, sized for the per-axis terms of 2n parts.
-  void grid_coordinates(std::span<const PointId> in, int n);
-  /// The column of the first k candidates' farthest-end distances to part j of axis i of the
-  /// 2n-part grid over grid_edges_.
-  void grid_column(int i, int j, int n, Eigen::Index k);
+  /// The columns of the candidates' coordinates, sized for the per-axis terms of m parts.
+  void grid_coordinates(std::span<const PointId> in, int m);
 
   const PointSet<D>& points_;
   const Tree<D>& tree_;
   int parts_;
   std::vector<double> mind2_;  ///< per input point
-  /// per sub-box: the smallest farthest-corner distance so far (pruned_bounds: the upper bounds
-  /// of the sub-boxes not yet computed)
+  /// per sub-box, with one or two parts: the smallest farthest-corner distance so far
   std::vector<double> best_;
+  /// A pruned search's sub-boxes yet to compute: (upper bound, ranks along the axes)
+  std::vector<std::pair<double, std::uint32_t>> frontier_;
   std::vector<double> edges_;       ///< D rows of parts_ + 1 sub-box edges
   std::vector<double> terms_;       ///< D rows of parts_ per-axis farthest-end distances
   std::vector<double> grid_edges_;  ///< edges_ of the parent's 2N-part grid

@@ -98,7 +98,8 @@ TYPED_TEST(FieldTest, TwentyThousandPoints) {
 TYPED_TEST(FieldTest, SurfaceOutEqualsRootDownBitForBit) {
   constexpr int D = TypeParam::value;
   for (const auto& [name, pts] : inputs<D>()) {
-    for (int subsamples : {1, 2, 3, 5}) {
+    // Seven parts: hundreds of sub-boxes a cell in 3D, most of them skipped by the pruned search.
+    for (int subsamples : {1, 2, 3, 5, 7}) {
       SCOPED_TRACE(name + " subsamples " + std::to_string(subsamples));
       for (const Field<D>& down : {voronoi_field(pts, D == 2 ? 0.02 : 0.1, subsamples),
                                    level_field(pts, D == 2 ? 0.02 : 0.1, subsamples)}) {
