@@ -274,7 +274,8 @@ class GridTerms {
   /// The edges of axis i, from part `first` on.
   const double* edges(int i, int first) const { return edges_ + std::size_t(i) * (m_ + 1) + first; }
 
-  // Forced inline: GCC left it out of line here, which cost a split a tenth more.
+  /// The candidates' farthest-end distances to part j of axis i. Forced inline: GCC left it out
+  /// of line, which cost a split a tenth more.
   [[gnu::always_inline]] auto operator()(int i, int j) {
     if (!filled_[i * m_ + j]) {
       const double* e = edges(i, 0);
@@ -351,8 +352,8 @@ double pruned_bound(GridTerms<D>& terms, const std::array<int, D>& offset, int n
   // Otherwise the sub-boxes in decreasing order of their upper bounds, from a heap of their
   // ranks along the axes (a byte each; rank r of axis i is its part by_term[i][r]). Raising a
   // rank keeps the bound or lowers it, so a sub-box enters when the one before it along its
-  // first nonzero rank leaves: each enters once, never before one with a larger bound. The
-  // first is computed again, which keeps the order's argument whole.
+  // first nonzero rank leaves: each enters once, never before one with a larger bound. Ranks
+  // all zero are the sub-box computed first (both orders put the lowest of equal terms first).
   std::array<std::array<std::uint8_t, most>, D> by_term;
   for (int i = 0; i < D; ++i) {
     for (int j = 0; j < n; ++j) {
@@ -361,6 +362,7 @@ double pruned_bound(GridTerms<D>& terms, const std::array<int, D>& offset, int n
         by_term[i][at] = by_term[i][at - 1];
       by_term[i][at] = static_cast<std::uint8_t>(j);
     }
+    assert(by_term[i][0] == first[i]);
   }
   const auto rank = [](std::uint32_t ranks, int i) { return int(ranks >> (8 * i) & 255); };
   const auto parts = [&](std::uint32_t ranks) {
@@ -368,12 +370,7 @@ double pruned_bound(GridTerms<D>& terms, const std::array<int, D>& offset, int n
     for (int i = 0; i < D; ++i) part[i] = by_term[i][rank(ranks, i)];
     return part;
   };
-  frontier.assign(1, {upper(parts(0)), 0});
-  while (!frontier.empty() && frontier.front().first > largest) {
-    std::pop_heap(frontier.begin(), frontier.end());
-    const std::uint32_t ranks = frontier.back().second;
-    frontier.pop_back();
-    largest = std::max(largest, exact(parts(ranks)));
+  const auto enter_after = [&](std::uint32_t ranks) {
     for (int i = 0; i < D; ++i) {
       if (rank(ranks, i) + 1 < n) {
         const std::uint32_t after = ranks + (std::uint32_t{1} << (8 * i));
@@ -382,6 +379,15 @@ double pruned_bound(GridTerms<D>& terms, const std::array<int, D>& offset, int n
       }
       if (rank(ranks, i) != 0) break;
     }
+  };
+  frontier.clear();
+  enter_after(0);
+  while (!frontier.empty() && frontier.front().first > largest) {
+    std::pop_heap(frontier.begin(), frontier.end());
+    const std::uint32_t ranks = frontier.back().second;
+    frontier.pop_back();
+    largest = std::max(largest, exact(parts(ranks)));
+    enter_after(ranks);
   }
   return largest;
 }
