@@ -12,10 +12,7 @@ template <int D>
 CellEvaluator<D>::CellEvaluator(const PointSet<D>& points, const Tree<D>& tree, int subsamples)
     : points_(points), tree_(tree), parts_(subsamples) {
   assert(subsamples >= 1 && subsamples <= max_subsamples);
-  // Every sub-box's bound is kept only for one or two parts; from three on a search skips most.
-  if (parts_ <= 2) best_.resize(std::size_t{1} << (D * (parts_ - 1)));
   edges_.resize(std::size_t(D) * (parts_ + 1));
-  terms_.resize(std::size_t(D) * parts_);
   grid_edges_.resize(std::size_t(D) * (2 * parts_ + 1));
 }
 
@@ -55,9 +52,10 @@ template <int D>
 template <int N>
 CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
   constexpr int n = N, stride = n + 1;
-  double* best = best_.data();
-  double* terms = terms_.data();
-  std::fill(best_.begin(), best_.end(), std::numeric_limits<double>::infinity());
+  // Per sub-box, the smallest farthest-corner distance so far; per axis and part, a point's term.
+  std::array<double, D == 2 ? n * n : n * n * n> best;
+  best.fill(std::numeric_limits<double>::infinity());
+  std::array<double, D * n> terms;
   double dmin2 = std::numeric_limits<double>::infinity();
   for (std::size_t c = 0; c < in.size(); ++c) {
     const Vec<D>& p = points_[in[c]];
@@ -89,7 +87,7 @@ CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
       }
     }
   }
-  return {dmin2, *std::max_element(best_.begin(), best_.end())};
+  return {dmin2, *std::max_element(best.begin(), best.end())};
 }
 
 template <int D>

@@ -140,13 +140,10 @@ class CellEvaluator {
   const Tree<D>& tree_;
   int parts_;
   std::vector<double> mind2_;  ///< per input point
-  /// per sub-box, with one or two parts: the smallest farthest-corner distance so far
-  std::vector<double> best_;
   /// A pruned search's sub-boxes yet to compute: (upper bound, ranks along the axes)
   std::vector<std::pair<double, std::uint32_t>> frontier_;
-  std::vector<double> edges_;       ///< D rows of parts_ + 1 sub-box edges
-  std::vector<double> terms_;       ///< D rows of parts_ per-axis farthest-end distances
-  std::vector<double> grid_edges_;  ///< edges_ of the parent's 2N-part grid
+  std::vector<double> edges_;                      ///< D rows of parts_ + 1 sub-box edges
+  std::vector<double> grid_edges_;                 ///< edges_ of the parent's 2N-part grid
   std::array<PointId, Dim<D>::children> seeds_{};  ///< per child: its loose bound's minimiser
   std::vector<double> halves_;  ///< per candidate and axis: mind2 to the lower and upper half
   Eigen::ArrayXXd columns_;     ///< per candidate: coordinates and per-axis terms of the grid
