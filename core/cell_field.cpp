@@ -53,9 +53,10 @@ template <int N>
 CellBounds CellEvaluator<D>::bound(std::span<const PointId> in) {
   constexpr int n = N, stride = n + 1;
   // Per sub-box, the smallest farthest-corner distance so far; per axis and part, a point's term.
-  std::array<double, D == 2 ? n * n : n * n * n> best;
+  constexpr std::size_t boxes = D == 2 ? std::size_t{n} * n : std::size_t{n} * n * n;
+  std::array<double, boxes> best;
   best.fill(std::numeric_limits<double>::infinity());
-  std::array<double, D * n> terms;
+  std::array<double, std::size_t{D} * n> terms;
   double dmin2 = std::numeric_limits<double>::infinity();
   for (std::size_t c = 0; c < in.size(); ++c) {
     const Vec<D>& p = points_[in[c]];
