@@ -1,6 +1,6 @@
 cdf_add_library(dim2
-  SOURCES crossing_free.cpp delaunay.cpp delaunay_faces.cpp edge_collapse.cpp generators.cpp ghost_points.cpp image_surface.cpp merged_regions.cpp mesh_io.cpp mesh_quality.cpp
-          mesh_svg.cpp normal_correspondences.cpp offset_contours.cpp planar_subdivision.cpp voronoi_edge.cpp voronoi_io.cpp
+  SOURCES crossing_free.cpp delaunay.cpp delaunay_faces.cpp edge_collapse.cpp generators.cpp ghost_points.cpp half_edge_faces.cpp image_surface.cpp merged_regions.cpp mesh_io.cpp mesh_quality.cpp
+          mesh_svg.cpp nested_components.cpp normal_correspondences.cpp offset_contours.cpp planar_subdivision.cpp voronoi_edge.cpp voronoi_io.cpp
           png_io.cpp poly_io.cpp quadtree_svg.cpp surface.cpp
   HEADERS crossing_free.h delaunay.h delaunay_faces.h edge_collapse.h svg_canvas.h edge_grid.h generators.h ghost_points.h image_surface.h merged_regions.h mesh_graph.h mesh_io.h
           mesh_quality.h mesh_svg.h normal_correspondences.h offset_contours.h
