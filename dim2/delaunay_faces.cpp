@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "core/robust_predicates.h"
+#include "dim2/angular_order.h"
 
 namespace cdf {
 
@@ -26,16 +27,9 @@ Triangulated delaunay_faces(std::span<const Vec<2>> points,
     }
   }
   for (std::uint32_t v = 0; v < n; ++v) {
-    const Vec<2>& o = points[v];
-    // Upper half-plane (and the positive x axis) first, then by exact orientation.
-    auto upper = [&](std::uint32_t w) {
-      return points[w].y() > o.y() || (points[w].y() == o.y() && points[w].x() > o.x());
-    };
     std::sort(to.begin() + begin[v], to.begin() + begin[v + 1],
               [&](std::uint32_t a, std::uint32_t b) {
-                const bool ua = upper(a), ub = upper(b);
-                if (ua != ub) return ua;
-                return orient(o, points[a], points[b]) > 0;
+                return counter_clockwise_before(points[v], points[a], points[b]);
               });
   }
   // The half-edge v -> to[h]; its twin found by a search in the sorted group of to[h].

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/robust_predicates.h"
+#include "dim2/angular_order.h"
 
 namespace cdf {
 
@@ -81,17 +82,9 @@ void HalfEdgeFaces::order_half_edges(std::size_t halves) {
   ordered_halves_ = halves;
   for (std::uint32_t v = 0; v < xy_.size(); ++v) {
     if (!unsorted[v]) continue;
-    const Vec<2>& c = xy_[v];
-    // Upper half-plane first, then exact turns.
-    const auto lower = [&](const Vec<2>& p) {
-      return p.y() < c.y() || (p.y() == c.y() && p.x() < c.x());
-    };
     std::sort(out.begin() + begin[v], out.begin() + begin[v + 1],
               [&](std::uint32_t g, std::uint32_t h) {
-                const Vec<2>& p = xy_[dest(g)];
-                const Vec<2>& q = xy_[dest(h)];
-                if (lower(p) != lower(q)) return !lower(p);
-                return orient(c, p, q) > 0;
+                return counter_clockwise_before(xy_[v], xy_[dest(g)], xy_[dest(h)]);
               });
   }
   out_count_.resize(xy_.size());
