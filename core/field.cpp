@@ -14,22 +14,6 @@ Field<D>::Field(const PointSet<D>& points, Tree<D> tree, int subsamples, bool na
 }
 
 template <int D>
-NodeId Field<D>::split(NodeId leaf) {
-  const NodeId first = tree_.split(leaf);
-  nodes_.resize(tree_.size());
-  return first;
-}
-
-template <int D>
-void Field<D>::assign(NodeId leaf, CellBounds bounds, std::span<const PointId> candidates) {
-  assert(tree_.is_leaf(leaf));
-  assert(pool_.size() + candidates.size() <= UINT32_MAX);
-  nodes_[index(leaf)] = {bounds.dmin2, bounds.dmax2, static_cast<std::uint32_t>(pool_.size()),
-                         static_cast<std::uint32_t>(candidates.size())};
-  pool_.insert(pool_.end(), candidates.begin(), candidates.end());
-}
-
-template <int D>
 void Field<D>::finish() {
   // Children always come after their parent in the pool, so one backward sweep aggregates.
   for (std::size_t n = tree_.size(); n-- > 0;) {

@@ -3,13 +3,14 @@
 /// exact dmin2, the upper bound dmax2, and a leaf's candidates as a range into one flat pool.
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
 
+#include "core/bulk_array.h"
 #include "core/cell_field.h"
-#include "core/huge_page_allocator.h"
 #include "core/point_set.h"
 #include "core/tree.h"
 
@@ -52,9 +53,23 @@ class Field {
 
   /// Splits a leaf, making room for its children's field; the parent's candidates stay until
   /// the children are assigned (they are the input to evaluate them).
-  NodeId split(NodeId leaf);
-  /// Sets a leaf's field, appending its candidates to the pool.
-  void assign(NodeId leaf, CellBounds bounds, std::span<const PointId> candidates);
+  NodeId split(NodeId leaf) {
+    const NodeId first = tree_.split(leaf);
+    NodeField* const children = nodes_.extend(Dim<D>::children);
+    for (int k = 0; k < Dim<D>::children; ++k) children[k] = NodeField{};
+    return first;
+  }
+  /// Sets a leaf's field, appending its candidates to the pool. Inline, with a loop for the
+  /// copy: a build assigns millions of leaves of a few candidates each, and the call and a
+  /// memcpy per leaf cost more than the copying.
+  void assign(NodeId leaf, CellBounds bounds, std::span<const PointId> candidates) {
+    assert(tree_.is_leaf(leaf));
+    assert(pool_.size() + candidates.size() <= UINT32_MAX);
+    nodes_[index(leaf)] = {bounds.dmin2, bounds.dmax2, static_cast<std::uint32_t>(pool_.size()),
+                           static_cast<std::uint32_t>(candidates.size())};
+    PointId* out = pool_.extend(candidates.size());
+    for (const PointId p : candidates) *out++ = p;
+  }
   /// Aggregates internal nodes from their children.
   void finish();
 
@@ -69,8 +84,8 @@ class Field {
     double dmax2 = std::numeric_limits<double>::quiet_NaN();
     std::uint32_t begin = 0, count = 0;  ///< the leaf's range in pool_
   };
-  BulkVector<NodeField> nodes_;
-  BulkVector<PointId> pool_;
+  BulkArray<NodeField> nodes_;
+  BulkArray<PointId> pool_;
 };
 
 extern template class Field<2>;

@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
-#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -51,10 +50,6 @@ struct HugePageAllocator {
     return true;
   }
 };
-
-/// The vector type of the field's bulk storage.
-template <class T>
-using BulkVector = std::vector<T, HugePageAllocator<T>>;
 
 /// Reserves room for up to n elements, less where the kernel refuses the address space (strict
 /// overcommit, a small machine): a reserve is only there to spare the copies of growth.

@@ -20,35 +20,18 @@ Tree<D>::Tree(const Vec<D>& lo, double side) : root_lo_(lo), root_side_(side) {
 }
 
 template <int D>
-NodeId Tree<D>::split(NodeId n) {
-  assert(is_leaf(n) && node(n).level < max_depth);
-  assert(nodes_.size() + Dim<D>::children <= UINT32_MAX);
-  const auto first = static_cast<std::uint32_t>(nodes_.size());
-  const Node<D> parent = node(n);
-  const auto half = static_cast<std::uint32_t>(cells(parent.level + 1));
-  std::array<Node<D>, Dim<D>::children> children;
-  for (int k = 0; k < Dim<D>::children; ++k) {
-    Node<D>& c = children[k];
-    c = {parent.anchor, 0, static_cast<std::uint8_t>(parent.level + 1)};
-    for (int i = 0; i < D; ++i)
-      if (k >> i & 1) c.anchor[i] += half;
-  }
-  nodes_.insert(nodes_.end(), children.begin(), children.end());  // one capacity check
-  nodes_[index(n)].first_child = first;
-  leaf_count_ += Dim<D>::children - 1;
-  return NodeId{first};
-}
-
-template <int D>
 double Tree<D>::lattice_coord(int axis, std::uint64_t t, std::uint64_t refine) const {
   // t and the denominator are exact doubles (< 2^53) and the quotient is correctly rounded, so
   // the map is monotone in t and exact wherever t / denominator is a dyadic number.
   // A power-of-two denominator divides exactly, so multiplying by its exact reciprocal is
   // bit-identical and spares a division on the hot path.
-  const std::uint64_t denominator = refine << max_depth;
+  // Both below 2^53, so converted as signed integers: one instruction where an unsigned
+  // conversion takes several.
+  const auto denominator = static_cast<std::int64_t>(refine << max_depth);
+  const double numerator = static_cast<double>(static_cast<std::int64_t>(t));
   const double q = (denominator & (denominator - 1)) == 0
-                       ? static_cast<double>(t) * (1.0 / static_cast<double>(denominator))
-                       : static_cast<double>(t) / static_cast<double>(denominator);
+                       ? numerator * (1.0 / static_cast<double>(denominator))
+                       : numerator / static_cast<double>(denominator);
   return root_lo_[axis] + root_side_ * q;
 }
 
@@ -61,12 +44,6 @@ Box<D> Tree<D>::box(const Node<D>& n) const {
     b.hi[i] = lattice_coord(i, n.anchor[i] + s);
   }
   return b;
-}
-
-template <int D>
-void Tree<D>::sub_edges(const Node<D>& n, int axis, int parts, double* out) const {
-  for (int k = 0; k <= parts; ++k)
-    out[k] = sub_coord(n, axis, std::uint64_t(k), std::uint64_t(parts));
 }
 
 template <int D>

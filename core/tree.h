@@ -4,11 +4,12 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
 #include "core/box.h"
-#include "core/huge_page_allocator.h"
+#include "core/bulk_array.h"
 #include "core/types.h"
 
 namespace cdf {
@@ -44,9 +45,26 @@ class Tree {
   static constexpr NodeId root() { return NodeId{0}; }
   NodeId child(NodeId n, int k) const { return NodeId{node(n).first_child + std::uint32_t(k)}; }
 
-  /// Splits a leaf into 2^D children appended to the pool; returns the first.
+  /// Splits a leaf into 2^D children appended to the pool; returns the first. Inline: a build
+  /// splits millions of times.
   /// @pre is_leaf(n) and node(n).level < max_depth
-  NodeId split(NodeId n);
+  NodeId split(NodeId n) {
+    assert(is_leaf(n) && node(n).level < max_depth);
+    assert(nodes_.size() + Dim<D>::children <= UINT32_MAX);
+    const auto first = static_cast<std::uint32_t>(nodes_.size());
+    Node<D>* const children = nodes_.extend(Dim<D>::children);
+    const Node<D> parent = node(n);
+    const auto half = static_cast<std::uint32_t>(cells(parent.level + 1));
+    for (int k = 0; k < Dim<D>::children; ++k) {
+      Node<D>& c = children[k];
+      c = {parent.anchor, 0, static_cast<std::uint8_t>(parent.level + 1)};
+      for (int i = 0; i < D; ++i)
+        if (k >> i & 1) c.anchor[i] += half;
+    }
+    nodes_[index(n)].first_child = first;
+    leaf_count_ += Dim<D>::children - 1;
+    return NodeId{first};
+  }
 
   const Vec<D>& root_lo() const { return root_lo_; }
   double root_side() const { return root_side_; }
@@ -63,8 +81,22 @@ class Tree {
   /// The coordinate along `axis` of lattice position t, in units of the finest cell divided by
   /// `refine`. A monotone function of t: the boxes it builds nest exactly as the integers do.
   double lattice_coord(int axis, std::uint64_t t, std::uint64_t refine = 1) const;
-  /// The N+1 edges along `axis` of a node's box split into N equal parts: out[0..N].
-  void sub_edges(const Node<D>& n, int axis, int parts, double* out) const;
+  /// The N+1 edges along `axis` of a node's box split into N equal parts: out[0..N], each
+  /// lattice_coord's value. Inline, as the splits' evaluation calls it with a constant N.
+  void sub_edges(const Node<D>& n, int axis, int parts, double* out) const {
+    const auto denominator = static_cast<std::int64_t>(std::uint64_t(parts) << max_depth);
+    const auto first = static_cast<std::int64_t>(std::uint64_t(parts) * n.anchor[axis]);
+    const auto step = static_cast<std::int64_t>(cells(n.level));
+    const double lo = root_lo_[axis], d = static_cast<double>(denominator);
+    if ((denominator & (denominator - 1)) == 0) {
+      const double inverse = 1.0 / d;
+      for (int k = 0; k <= parts; ++k)
+        out[k] = lo + root_side_ * (static_cast<double>(first + k * step) * inverse);
+    } else {
+      for (int k = 0; k <= parts; ++k)
+        out[k] = lo + root_side_ * (static_cast<double>(first + k * step) / d);
+    }
+  }
   /// The coordinate along `axis` at the fraction numerator / denominator of a node's side from
   /// its low corner, correctly rounded from the exact position: positions equal as rationals
   /// are equal bit for bit, whichever node and fraction give them.
@@ -85,7 +117,7 @@ class Tree {
   Vec<D> root_lo_;
   double root_side_;
   std::array<double, max_depth + 1> sides_;
-  BulkVector<Node<D>> nodes_;
+  BulkArray<Node<D>> nodes_;
   std::size_t leaf_count_ = 1;
 };
 
