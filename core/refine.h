@@ -68,24 +68,34 @@ class RootDown {
     if (options_.narrow)
       root.resize(narrow_to_nearest(field_.points(), field_.tree().box(Tree<D>::root()), root,
                                     root.data()));
-    visit(Tree<D>::root(), b, root);
+    const Node<D> node = field_.tree().node(Tree<D>::root());
+    if (refines(node, b, root)) {
+      split_leaf(Tree<D>::root(), node, root);
+    } else {
+      settle(Tree<D>::root(), b, root);
+    }
   }
 
  private:
-  /// lists_[level] holds the candidates of the children being visited at that level.
-  void visit(NodeId n, CellBounds bounds, std::span<const PointId> mine) {
-    const Node<D> node = field_.tree().node(n);
-    const bool refine = node.level < max_depth_ &&
-                        field_.tree().side(node.level) > options_.min_leaf &&
-                        split_(CellView<D>{node, bounds, mine, field_.tree()});
-    if (!refine) {
-      if (field_.candidate_count() + mine.size() > options_.max_candidates)
-        throw LimitError("refinement would store more than " +
-                         std::to_string(options_.max_candidates) +
-                         " candidates (raise the limit or the minimum leaf size)");
-      field_.assign(n, bounds, mine);
-      return;
-    }
+  /// Whether the leaf `node` with this field is split.
+  bool refines(const Node<D>& node, CellBounds bounds, std::span<const PointId> mine) {
+    return node.level < max_depth_ && field_.tree().side(node.level) > options_.min_leaf &&
+           split_(CellView<D>{node, bounds, mine, field_.tree()});
+  }
+
+  /// Stores the field of a leaf that stays one.
+  void settle(NodeId n, CellBounds bounds, std::span<const PointId> mine) {
+    if (field_.candidate_count() + mine.size() > options_.max_candidates)
+      throw LimitError("refinement would store more than " +
+                       std::to_string(options_.max_candidates) +
+                       " candidates (raise the limit or the minimum leaf size)");
+    field_.assign(n, bounds, mine);
+  }
+
+  /// Splits leaf n and settles or splits each child in turn; lists_[level] holds the candidates
+  /// of the children being visited at that level. A child that stays a leaf, three in four, is
+  /// settled here rather than in a call of its own.
+  void split_leaf(NodeId n, const Node<D>& node, std::span<const PointId> mine) {
     if (field_.tree().leaf_count() + Dim<D>::children - 1 > options_.max_leaves)
       throw LimitError("refinement would make more than " + std::to_string(options_.max_leaves) +
                        " leaves (raise the limit or the minimum leaf size)");
@@ -105,7 +115,12 @@ class RootDown {
         theirs.truncate(k, narrow_to_nearest(field_.points(), field_.tree().box(child), list,
                                              list.data(), seeds[k]));
       }
-      visit(child, child_bounds[k], theirs[k]);
+      const Node<D> c = field_.tree().node(child);
+      if (refines(c, child_bounds[k], theirs[k])) {
+        split_leaf(child, c, theirs[k]);
+      } else {
+        settle(child, child_bounds[k], theirs[k]);
+      }
     }
   }
 
