@@ -70,7 +70,13 @@ class Field {
     PointId* out = pool_.extend(candidates.size());
     for (const PointId p : candidates) *out++ = p;
   }
-  /// Aggregates internal nodes from their children.
+  /// Sets an internal node's aggregate of its leaves (see the class comment).
+  void aggregate(NodeId internal, CellBounds bounds) {
+    assert(!tree_.is_leaf(internal));
+    nodes_[index(internal)] = {bounds.dmin2, bounds.dmax2, 0, 0};
+  }
+  /// Aggregates every internal node from its children, for a builder that assigned the leaves
+  /// only.
   void finish();
 
  private:

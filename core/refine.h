@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,8 +95,9 @@ class RootDown {
 
   /// Splits leaf n and settles or splits each child in turn; lists_[level] holds the candidates
   /// of the children being visited at that level. A child that stays a leaf, three in four, is
-  /// settled here rather than in a call of its own.
-  void split_leaf(NodeId n, const Node<D>& node, std::span<const PointId> mine) {
+  /// settled here rather than in a call of its own. Returns n's aggregate, which it stores: what
+  /// Field::finish would find, without a second pass over the tree.
+  CellBounds split_leaf(NodeId n, const Node<D>& node, std::span<const PointId> mine) {
     if (field_.tree().leaf_count() + Dim<D>::children - 1 > options_.max_leaves)
       throw LimitError("refinement would make more than " + std::to_string(options_.max_leaves) +
                        " leaves (raise the limit or the minimum leaf size)");
@@ -117,11 +119,18 @@ class RootDown {
       }
       const Node<D> c = field_.tree().node(child);
       if (refines(c, child_bounds[k], theirs[k])) {
-        split_leaf(child, c, theirs[k]);
+        child_bounds[k] = split_leaf(child, c, theirs[k]);
       } else {
         settle(child, child_bounds[k], theirs[k]);
       }
     }
+    CellBounds aggregate{std::numeric_limits<double>::infinity(), 0};
+    for (const CellBounds& b : child_bounds) {
+      aggregate.dmin2 = std::min(aggregate.dmin2, b.dmin2);
+      aggregate.dmax2 = std::max(aggregate.dmax2, b.dmax2);
+    }
+    field_.aggregate(n, aggregate);
+    return aggregate;
   }
 
   Field<D>& field_;
@@ -156,7 +165,6 @@ Field<D> refine_root_down(const PointSet<D>& points, const Cube<D>& root,
   std::vector<PointId> all(points.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = PointId(i);
   detail::RootDown<D, Predicate>(field, options, split).run(all);
-  field.finish();
   return field;
 }
 
