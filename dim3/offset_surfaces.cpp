@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/index_pairs.h"
 #include "core/leaf_adjacency.h"
 #include "core/levels.h"
 #include "core/nearest_candidates.h"
@@ -60,7 +61,7 @@ OffsetSurfaces offset_surfaces(const PointSet<3>& input, const OffsetSurfaceJob&
   out.level.insert(out.level.end(), offsets.level.begin(), offsets.level.end());
   leaf_of_node.insert(leaf_of_node.end(), offsets.leaf.begin(), offsets.leaf.end());
   for (const auto& [a, b] : offsets.joins) out.edges.push_back({first + a, first + b});
-  std::sort(out.edges.begin(), out.edges.end());
+  sort_index_pairs(out.edges);
   seconds.emplace_back("nodes", clock.lap());
 
   // A node lies in its leaf, where the nearest point is among the leaf's nearest candidates.

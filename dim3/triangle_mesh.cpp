@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/errors.h"
+#include "core/index_pairs.h"
 #include "core/text_fields.h"
 
 namespace cdf {
@@ -34,7 +35,7 @@ void for_each_sample(const TriangleMesh& mesh, double spacing, Sink& sink) {
   }
   for (std::size_t i = 0; i < v.size(); ++i)
     if (used[i]) sink.vertex(v[i]);
-  std::sort(edges.begin(), edges.end());
+  sort_index_pairs(edges);
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   for (const auto& [a, b] : edges) sink.run(v[a], v[b], divisions((v[b] - v[a]).norm(), spacing));
   for (const auto& t : mesh.triangles) {

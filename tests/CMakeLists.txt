@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(cdf_tests
-  core/bulk_array_test.cpp core/field_test.cpp core/leaf_sampler_test.cpp core/levels_test.cpp core/nearest_candidates_test.cpp core/neighbours_test.cpp core/point_io_test.cpp
+  core/bulk_array_test.cpp core/field_test.cpp core/index_pairs_test.cpp core/leaf_sampler_test.cpp core/levels_test.cpp core/nearest_candidates_test.cpp core/neighbours_test.cpp core/point_io_test.cpp
   core/query_test.cpp core/radix_sort_test.cpp core/robust_predicates_test.cpp core/sorted_search_test.cpp core/text_fields_test.cpp core/tree_test.cpp
   algorithms/point_query_test.cpp algorithms/surface_mesh_test.cpp algorithms/voronoi_edges_3d_test.cpp algorithms/voronoi_mesh_test.cpp dim2/generators_test.cpp dim2/image_surface_test.cpp
   dim2/crossing_free_test.cpp dim2/grid_cells_test.cpp dim2/half_edge_faces_test.cpp dim2/delaunay_test.cpp dim2/mesh_io_test.cpp dim2/planar_subdivision_test.cpp dim2/point_grid_test.cpp dim2/poly_io_test.cpp dim3/offset_surfaces_test.cpp dim3/tetrahedralization_test.cpp dim3/triangle_mesh_test.cpp dim3/voronoi_vertices_test.cpp)
