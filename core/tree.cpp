@@ -19,21 +19,6 @@ Tree<D>::Tree(const Vec<D>& lo, double side) : root_lo_(lo), root_side_(side) {
 }
 
 template <int D>
-double Tree<D>::lattice_coord(int axis, std::uint64_t t, std::uint64_t refine) const {
-  // t and the denominator are exact doubles (< 2^53, so converted as signed integers: one
-  // instruction where an unsigned conversion takes several) and the quotient is correctly
-  // rounded, so the map is monotone in t and exact wherever t / denominator is a dyadic number.
-  // A power-of-two denominator divides exactly, so multiplying by its exact reciprocal is
-  // bit-identical and spares a division on the hot path.
-  const auto denominator = static_cast<std::int64_t>(refine << max_depth);
-  const double numerator = static_cast<double>(static_cast<std::int64_t>(t));
-  const double q = (denominator & (denominator - 1)) == 0
-                       ? numerator * (1.0 / static_cast<double>(denominator))
-                       : numerator / static_cast<double>(denominator);
-  return root_lo_[axis] + root_side_ * q;
-}
-
-template <int D>
 Box<D> Tree<D>::box(const Node<D>& n) const {
   Box<D> b;
   const std::uint64_t s = cells(n.level);

@@ -80,22 +80,25 @@ class Tree {
   Box<D> box(NodeId n) const { return box(node(n)); }
   /// The coordinate along `axis` of lattice position t, in units of the finest cell divided by
   /// `refine`. A monotone function of t: the boxes it builds nest exactly as the integers do.
-  double lattice_coord(int axis, std::uint64_t t, std::uint64_t refine = 1) const;
-  /// The N+1 edges along `axis` of a node's box split into N equal parts: out[0..N], each
-  /// lattice_coord's value. Inline, as the splits' evaluation calls it with a constant N.
+  /// Inline, as the splits' evaluation calls it for every sub-box edge.
+  double lattice_coord(int axis, std::uint64_t t, std::uint64_t refine = 1) const {
+    // t and the denominator are exact doubles (< 2^53, so converted as signed integers: one
+    // instruction where an unsigned conversion takes several) and the quotient is correctly
+    // rounded, so the map is monotone in t and exact wherever t / denominator is a dyadic
+    // number. A power-of-two denominator divides exactly, so multiplying by its exact
+    // reciprocal is bit-identical and spares a division on the hot path.
+    const auto denominator = static_cast<std::int64_t>(refine << max_depth);
+    const double numerator = static_cast<double>(static_cast<std::int64_t>(t));
+    const double q = (denominator & (denominator - 1)) == 0
+                         ? numerator * (1.0 / static_cast<double>(denominator))
+                         : numerator / static_cast<double>(denominator);
+    return root_lo_[axis] + root_side_ * q;
+  }
+  /// The N+1 edges along `axis` of a node's box split into N equal parts: out[0..N]. Inline,
+  /// as the splits' evaluation calls it with a constant N.
   void sub_edges(const Node<D>& n, int axis, int parts, double* out) const {
-    const auto denominator = static_cast<std::int64_t>(std::uint64_t(parts) << max_depth);
-    const auto first = static_cast<std::int64_t>(std::uint64_t(parts) * n.anchor[axis]);
-    const auto step = static_cast<std::int64_t>(cells(n.level));
-    const double lo = root_lo_[axis], d = static_cast<double>(denominator);
-    if ((denominator & (denominator - 1)) == 0) {
-      const double inverse = 1.0 / d;
-      for (int k = 0; k <= parts; ++k)
-        out[k] = lo + root_side_ * (static_cast<double>(first + k * step) * inverse);
-    } else {
-      for (int k = 0; k <= parts; ++k)
-        out[k] = lo + root_side_ * (static_cast<double>(first + k * step) / d);
-    }
+    for (int k = 0; k <= parts; ++k)
+      out[k] = sub_coord(n, axis, std::uint64_t(k), std::uint64_t(parts));
   }
   /// The coordinate along `axis` at the fraction numerator / denominator of a node's side from
   /// its low corner, correctly rounded from the exact position: positions equal as rationals
