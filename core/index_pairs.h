@@ -33,8 +33,13 @@ inline void sort_index_pairs(std::vector<std::array<std::uint32_t, 2>>& pairs) {
   std::vector<std::uint32_t> second(pairs.size()), fill(begin.begin(), begin.end() - 1);
   for (const auto& p : pairs) second[fill[p[0]]++] = p[1];
   for (std::uint32_t first = 0; first <= highest; ++first) {
-    std::sort(second.begin() + begin[first], second.begin() + begin[first + 1]);
-    for (std::uint32_t i = begin[first]; i < begin[first + 1]; ++i) pairs[i] = {first, second[i]};
+    // A bucket holds a node's few edges: sorted by insertion, in place of a call to std::sort.
+    for (std::uint32_t i = begin[first]; i < begin[first + 1]; ++i) {
+      const std::uint32_t value = second[i];
+      std::uint32_t j = i;
+      for (; j > begin[first] && pairs[j - 1][1] > value; --j) pairs[j] = pairs[j - 1];
+      pairs[j] = {first, value};
+    }
   }
 }
 
