@@ -231,7 +231,7 @@ void mark_conflicts_with(std::span<const Segment> segments, std::span<const std:
   for (const std::uint32_t id : others) {
     const Segment& s = segments[id];
     grid.any_near(s.a, s.b, [&](std::uint32_t near) {
-      if (s.conflicts(segments[near])) conflicting[near] = 1;
+      if (!conflicting[near] && s.conflicts(segments[near])) conflicting[near] = 1;
       return false;
     });
   }
