@@ -23,6 +23,9 @@ constexpr std::uint32_t untested = UINT32_MAX;
 /// 12 times faster); 95 levels growing from .01 by 1.05 around one, crowded and crossing, 290 (the
 /// grid 20% faster, as most segments conflict and the sweep leaves the grid most of its work).
 constexpr double max_grid_pairs_per_segment = 512;
+/// The marking of conflicts with dropped segments sweeps while the dropped outnumber this
+/// fraction of the unmarked kept ones: a sweep reads all of both, a grid only along the dropped.
+constexpr std::size_t sweep_while_dropped_above = 16;
 
 Box<2> bounds_of(std::span<const Segment> segments) {
   Box<2> b{Vec<2>::Constant(HUGE_VAL), Vec<2>::Constant(-HUGE_VAL)};
@@ -152,13 +155,16 @@ struct Below {
   }
 };
 
-/// The sweep over segments `ids` (ascending) that drops the later segment of every conflicting
-/// pair it meets as neighbours. Both are marked conflicting; the dropped ones are returned.
-/// Shamos and Hoey's argument holds for the rest: the first conflict ahead of the line is
-/// between neighbours, which were tested when they became neighbours, so none is left.
+/// The sweep over segments `ids` (ascending) that drops one segment of every conflicting pair
+/// it meets as neighbours, the first if drops_first(first, second) and else the second. Both are
+/// marked conflicting; the dropped ones are returned, ascending. Shamos and Hoey's argument holds
+/// for the rest, whichever of each pair goes: the first conflict ahead of the line is between
+/// neighbours, which were tested when they became neighbours, so none is left.
+template <class DropsFirst>
 std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> segments,
                                                     std::span<const std::uint32_t> ids,
-                                                    std::vector<char>& conflicting) {
+                                                    std::vector<char>& conflicting,
+                                                    DropsFirst drops_first) {
   std::vector<Vec<2>> first(segments.size()), last(segments.size());
   // At a point, segments that end there leave before those that start there arrive.
   struct Event {
@@ -193,8 +199,8 @@ std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> seg
   // Tests neighbours lo < hi (end() for none); each drop makes a new pair of neighbours.
   const auto settle = [&](Status::iterator lo, Status::iterator hi) {
     while (lo != status.end() && hi != status.end() && segments[*lo].conflicts(segments[*hi])) {
+      const Status::iterator loser = drops_first(*lo, *hi) ? lo : hi;
       conflicting[*lo] = conflicting[*hi] = 1;
-      const Status::iterator loser = *lo > *hi ? lo : hi;
       const Status::iterator under = below(loser), over = std::next(loser);
       dropped.push_back(*loser);
       where[*loser] = status.end();
@@ -243,16 +249,39 @@ std::vector<char> conflicting_segments(std::span<const Segment> segments) {
   std::vector<char> conflicting(segments.size(), 0);
   std::vector<std::uint32_t> ids(segments.size());
   std::iota(ids.begin(), ids.end(), 0u);
-  // Every round keeps at least its first segment, so the rounds end.
-  while (ids.size() > 1) {
-    std::vector<std::uint32_t> dropped = sweep_dropping_conflicts(segments, ids, conflicting);
-    if (dropped.empty()) break;
-    std::vector<std::uint32_t> kept;
-    std::set_difference(ids.begin(), ids.end(), dropped.begin(), dropped.end(),
-                        std::back_inserter(kept));
-    mark_conflicts_with(segments, kept, dropped, conflicting);
-    ids = std::move(dropped);
+  // The dropped are marked, and the kept are free of conflicts among themselves: what is left
+  // to find is which of the unmarked kept ones conflict with dropped ones.
+  std::vector<std::uint32_t> dropped = sweep_dropping_conflicts(
+      segments, ids, conflicting, [](std::uint32_t a, std::uint32_t b) { return a > b; });
+  std::vector<std::uint32_t> unmarked;
+  for (const std::uint32_t id : ids)
+    if (!conflicting[id]) unmarked.push_back(id);
+  // A grid tests each dropped segment against the kept ones along it, which adds up where long
+  // segments crowd (fans of correspondences overlapping along bisectors). A sweep over both
+  // instead drops the unmarked one of a pair (both conflict, and it has nothing left to find),
+  // or the later of two dropped ones, which the next round takes again: the survivors are free
+  // of conflicts, so the unmarked ones that survive conflict with none of the dropped that
+  // survive. The grid takes what is left once the dropped are few, or stop halving (chains of
+  // dropped segments crossing one another would take a round each).
+  while (!dropped.empty() && !unmarked.empty() &&
+         dropped.size() * sweep_while_dropped_above > unmarked.size()) {
+    ids.clear();
+    std::merge(unmarked.begin(), unmarked.end(), dropped.begin(), dropped.end(),
+               std::back_inserter(ids));
+    const std::vector<std::uint32_t> gone =
+        sweep_dropping_conflicts(segments, ids, conflicting, [&](std::uint32_t a, std::uint32_t b) {
+          return conflicting[a] == conflicting[b] ? a > b : !conflicting[a];
+        });
+    std::vector<std::uint32_t> still;
+    std::set_intersection(dropped.begin(), dropped.end(), gone.begin(), gone.end(),
+                          std::back_inserter(still));
+    std::erase_if(unmarked, [&](std::uint32_t id) { return conflicting[id] != 0; });
+    const bool halved = 2 * still.size() <= dropped.size();
+    dropped = std::move(still);
+    if (!halved) break;
   }
+  if (!dropped.empty() && !unmarked.empty())
+    mark_conflicts_with(segments, unmarked, dropped, conflicting);
   return conflicting;
 }
 

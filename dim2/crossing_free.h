@@ -26,8 +26,8 @@ std::vector<char> keep_crossing_free(std::span<const Segment> by_priority,
                                      CrossingSearch search = CrossingSearch::automatic);
 
 /// Whether each segment conflicts with any other: a sweep that drops the later of every pair it
-/// finds (so that no two it keeps cross behind it), the dropped against the kept by a grid, and
-/// the same again among the dropped.
+/// finds (so that no two it keeps cross behind it), then the kept ones not yet in a conflict
+/// against the dropped, by sweeps over both while the dropped are many and a grid for the rest.
 std::vector<char> conflicting_segments(std::span<const Segment> segments);
 
 }  // namespace cdf

@@ -104,6 +104,29 @@ TEST(ConflictingSegments, FindsTheFewConflictsAmongCrowdedFans) {
   EXPECT_GT(std::count(conflicting.begin(), conflicting.end(), 1), 0);
 }
 
+/// Many crossings: after the first sweep the dropped outnumber a sixteenth of the kept ones in no
+/// conflict yet, so sweeps over both mark those that conflict with dropped ones, round after
+/// round, before a grid takes the few dropped ones left.
+TEST(ConflictingSegments, MatchesBruteForceWhereMostSegmentsCross) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto s = lattice_segments(rng, 100 + 10 * trial, 6 + trial % 20);
+    ASSERT_EQ(conflicting_segments(s), conflicting_by_brute_force(s)) << "trial " << trial;
+  }
+  for (int trial = 0; trial < 4; ++trial) {
+    auto s = crowded_fans(rng, 8 + 4 * trial, 30);
+    const auto crossers = lattice_segments(rng, 100 * (trial + 1), 60);
+    for (Segment c : crossers) {
+      c.a = c.a.array() - 30;
+      c.b = c.b.array() - 30;
+      c.u += 1000000;  // nodes of their own
+      c.v += 1000000;
+      s.push_back(c);
+    }
+    ASSERT_EQ(conflicting_segments(s), conflicting_by_brute_force(s)) << "fans " << trial;
+  }
+}
+
 TEST(KeepCrossingFree, EverySearchKeepsWhatTheGreedyRuleKeeps) {
   std::mt19937 rng(3);
   for (int trial = 0; trial < 300; ++trial) {
