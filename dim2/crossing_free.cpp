@@ -258,11 +258,12 @@ std::vector<char> conflicting_segments(std::span<const Segment> segments) {
     if (!conflicting[id]) unmarked.push_back(id);
   // A grid tests each dropped segment against the kept ones along it, which adds up where long
   // segments crowd (fans of correspondences overlapping along bisectors). A sweep over both
-  // instead drops the unmarked one of a pair (both conflict, and it has nothing left to find),
-  // or the later of two dropped ones, which the next round takes again: the survivors are free
-  // of conflicts, so the unmarked ones that survive conflict with none of the dropped that
-  // survive. The grid takes what is left once the dropped are few, or stop halving (chains of
-  // dropped segments crossing one another would take a round each).
+  // instead drops the unmarked one of a pair (both conflict, and it has nothing left to find;
+  // dropping the later one instead left 111,716 of 122,285 dropped to the grid, 17 s, on the
+  // fuzzer's line of 300 objects), or the later of two dropped ones, which the next round takes
+  // again: the survivors are free of conflicts, so the unmarked ones that survive conflict with
+  // none of the dropped that survive. The grid takes what is left once the dropped are few, or
+  // stop halving (chains of dropped segments crossing one another would take a round each).
   while (!dropped.empty() && !unmarked.empty() &&
          dropped.size() * sweep_while_dropped_above > unmarked.size()) {
     ids.clear();

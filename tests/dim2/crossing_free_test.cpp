@@ -116,10 +116,12 @@ TEST(ConflictingSegments, MatchesBruteForceWhereMostSegmentsCross) {
   for (int trial = 0; trial < 4; ++trial) {
     auto s = crowded_fans(rng, 8 + 4 * trial, 30);
     const auto crossers = lattice_segments(rng, 100 * (trial + 1), 60);
+    // Off the lattice by a quarter, so that no end falls on a hub such as (1, 0): their nodes,
+    // numbered apart, then never share a point with a fan's.
     for (Segment c : crossers) {
-      c.a = c.a.array() - 30;
-      c.b = c.b.array() - 30;
-      c.u += 1000000;  // nodes of their own
+      c.a = c.a.array() - 30.25;
+      c.b = c.b.array() - 30.25;
+      c.u += 1000000;
       c.v += 1000000;
       s.push_back(c);
     }
