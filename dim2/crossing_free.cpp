@@ -156,15 +156,14 @@ struct Below {
 };
 
 /// The sweep over segments `ids` (ascending) that drops one segment of every conflicting pair
-/// it meets as neighbours, the first if drops_first(first, second) and else the second. Both are
-/// marked conflicting; the dropped ones are returned, ascending. Shamos and Hoey's argument holds
-/// for the rest, whichever of each pair goes: the first conflict ahead of the line is between
-/// neighbours, which were tested when they became neighbours, so none is left.
-template <class DropsFirst>
+/// it meets as neighbours: the one not yet marked conflicting if only one is (the other may meet
+/// more), else the later. Both are marked; the dropped ones are returned, ascending. Shamos and
+/// Hoey's argument holds for the rest, whichever of each pair goes: the first conflict ahead of
+/// the line is between neighbours, which were tested when they became neighbours, so none is
+/// left.
 std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> segments,
                                                     std::span<const std::uint32_t> ids,
-                                                    std::vector<char>& conflicting,
-                                                    DropsFirst drops_first) {
+                                                    std::vector<char>& conflicting) {
   std::vector<Vec<2>> first(segments.size()), last(segments.size());
   // At a point, segments that end there leave before those that start there arrive.
   struct Event {
@@ -199,7 +198,9 @@ std::vector<std::uint32_t> sweep_dropping_conflicts(std::span<const Segment> seg
   // Tests neighbours lo < hi (end() for none); each drop makes a new pair of neighbours.
   const auto settle = [&](Status::iterator lo, Status::iterator hi) {
     while (lo != status.end() && hi != status.end() && segments[*lo].conflicts(segments[*hi])) {
-      const Status::iterator loser = drops_first(*lo, *hi) ? lo : hi;
+      const bool first_goes =
+          conflicting[*lo] == conflicting[*hi] ? *lo > *hi : conflicting[*lo] == 0;
+      const Status::iterator loser = first_goes ? lo : hi;
       conflicting[*lo] = conflicting[*hi] = 1;
       const Status::iterator under = below(loser), over = std::next(loser);
       dropped.push_back(*loser);
@@ -251,8 +252,7 @@ std::vector<char> conflicting_segments(std::span<const Segment> segments) {
   std::iota(ids.begin(), ids.end(), 0u);
   // The dropped are marked, and the kept are free of conflicts among themselves: what is left
   // to find is which of the unmarked kept ones conflict with dropped ones.
-  std::vector<std::uint32_t> dropped = sweep_dropping_conflicts(
-      segments, ids, conflicting, [](std::uint32_t a, std::uint32_t b) { return a > b; });
+  std::vector<std::uint32_t> dropped = sweep_dropping_conflicts(segments, ids, conflicting);
   std::vector<std::uint32_t> unmarked;
   for (const std::uint32_t id : ids)
     if (!conflicting[id]) unmarked.push_back(id);
@@ -269,10 +269,7 @@ std::vector<char> conflicting_segments(std::span<const Segment> segments) {
     ids.clear();
     std::merge(unmarked.begin(), unmarked.end(), dropped.begin(), dropped.end(),
                std::back_inserter(ids));
-    const std::vector<std::uint32_t> gone =
-        sweep_dropping_conflicts(segments, ids, conflicting, [&](std::uint32_t a, std::uint32_t b) {
-          return conflicting[a] == conflicting[b] ? a > b : !conflicting[a];
-        });
+    const std::vector<std::uint32_t> gone = sweep_dropping_conflicts(segments, ids, conflicting);
     std::vector<std::uint32_t> still;
     std::set_intersection(dropped.begin(), dropped.end(), gone.begin(), gone.end(),
                           std::back_inserter(still));
