@@ -106,9 +106,7 @@ std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLi
   // A segment through several cells meets a kept one in each it shares: tested once.
   std::vector<std::uint32_t> tested(segments.size(), untested);
   std::vector<char> kept(segments.size(), 0);
-  std::vector<std::uint8_t> headings(segments.size());
-  for (std::size_t s = 0; s < segments.size(); ++s)
-    headings[s] = static_cast<std::uint8_t>(heading(segments[s].a, segments[s].b));
+  const ConflictScreen screen(segments);
   for (std::uint32_t rank = 0; rank < segments.size(); ++rank) {
     const Segment& s = segments[rank];
     const std::span<const std::uint32_t> through(
@@ -120,7 +118,8 @@ std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLi
       for (std::uint32_t i = lists.cell_begin[cell]; i < slot_end[cell] && !clash; ++i) {
         const std::uint32_t other = slot_rank[i];
         if (through.size() > 1 && std::exchange(tested[other], rank) == rank) continue;
-        clash = s.conflicts(segments[other], headings[rank], headings[other]);
+        clash = screen.may_conflict(rank, other) &&
+                s.conflicts(segments[other], screen.heading_of(rank), screen.heading_of(other));
       }
     }
     if (clash) continue;

@@ -5,6 +5,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
+#include <vector>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "core/robust_predicates.h"
 #include "core/types.h"
@@ -83,6 +89,65 @@ struct Segment {
     if (shared) return orient(at_u ? a : b, at_u ? b : a, at_their_a ? t.b : t.a) == 0;
     return conflict_without_shared_end(a, b, t.a, t.b);
   }
+};
+
+/// The part of Segment::conflicts that decides most pairs a grid search meets, without a
+/// predicate, from copies laid out for it: each segment's box, its end nodes and its headings
+/// from either end. Three in four of those pairs share an end (neighbours in a mesh), and the
+/// rest are mostly apart; testing them by Segment::conflicts reloaded both segments, recomputed
+/// the headings from the shared end and took 110 instructions a pair.
+class ConflictScreen {
+ public:
+  explicit ConflictScreen(std::span<const Segment> segments) : probes_(segments.size()) {
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      const Segment& g = segments[s];
+      const int h = heading(g.a, g.b);
+      probes_[s] = {g.a.cwiseMin(g.b), g.a.cwiseMax(g.b),        g.u, g.v,
+                    std::uint8_t(h),   std::uint8_t(reversed(h))};
+    }
+  }
+
+  /// False only if segments s and t cannot conflict: their boxes are apart, or they share an
+  /// end and head different ways from it. Whenever Segment::conflicts can be true, this is.
+  bool may_conflict(std::uint32_t s, std::uint32_t t) const {
+    const Probe& p = probes_[s];
+    const Probe& q = probes_[t];
+    // Sharing an end both start or both end at, the headings agree; one starts and one ends at,
+    // one heading is the other's reversed.
+    const bool same_way = (p.u == q.u) | (p.v == q.v), opposite = (p.u == q.v) | (p.v == q.u);
+    const bool alike =
+        (same_way & (p.heading == q.heading)) | (opposite & (p.heading == q.reversed));
+    bool maybe = boxes_meet(p, q) & (!(same_way | opposite) | alike);
+#ifdef __GNUC__
+    asm("" : "+r"(maybe));  // one value: which part fails is unpredictable, so no branch on each
+#endif
+    return maybe;
+  }
+
+  /// Segment s's heading from its end a to b.
+  int heading_of(std::uint32_t s) const {
+    return probes_[s].heading;
+  }
+
+ private:
+  struct Probe {
+    Vec<2> lo, hi;
+    std::uint32_t u, v;
+    std::uint8_t heading, reversed;
+  };
+  /// Both axes at once: a branch per comparison would be taken at random.
+  static bool boxes_meet(const Probe& p, const Probe& q) {
+#ifdef __SSE2__
+    const __m128d p_lo = _mm_loadu_pd(p.lo.data()), p_hi = _mm_loadu_pd(p.hi.data());
+    const __m128d q_lo = _mm_loadu_pd(q.lo.data()), q_hi = _mm_loadu_pd(q.hi.data());
+    return _mm_movemask_pd(_mm_and_pd(_mm_cmpge_pd(p_hi, q_lo), _mm_cmpge_pd(q_hi, p_lo))) == 3;
+#else
+    return (p.hi.x() >= q.lo.x()) & (q.hi.x() >= p.lo.x()) & (p.hi.y() >= q.lo.y()) &
+           (q.hi.y() >= p.lo.y());
+#endif
+  }
+
+  std::vector<Probe> probes_;
 };
 
 /// Whether two segments meet other than at a shared end: a proper crossing, an end on the other's

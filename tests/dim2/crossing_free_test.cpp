@@ -88,6 +88,32 @@ std::vector<char> greedy_by_brute_force(const std::vector<Segment>& s) {
   return kept;
 }
 
+TEST(ConflictScreen, PassesEveryPairThatConflictsAndFewOthers) {
+  std::mt19937 rng(29);
+  std::size_t pairs = 0, passed = 0, conflicts = 0;
+  for (int run = 0; run < 20; ++run) {
+    std::vector<Segment> s = lattice_segments(rng, 60, 4 + run % 5);
+    // Reversed copies: segments sharing both ends, each starting where the other ends.
+    for (int k = 0; k < 5; ++k) s.push_back({s[k].b, s[k].a, s[k].v, s[k].u});
+    const ConflictScreen screen(s);
+    for (std::uint32_t i = 0; i < s.size(); ++i) {
+      for (std::uint32_t j = 0; j < s.size(); ++j) {
+        if (i == j) continue;
+        const bool conflict = s[i].conflicts(s[j]);
+        ASSERT_TRUE(!conflict || screen.may_conflict(i, j))
+            << "run " << run << ": " << i << ", " << j;
+        ASSERT_EQ(screen.heading_of(i), heading(s[i].a, s[i].b));
+        ++pairs;
+        passed += screen.may_conflict(i, j);
+        conflicts += conflict;
+      }
+    }
+  }
+  EXPECT_GT(conflicts, 1000u);
+  // Dense lattices: most pairs share an end or a box, yet the screen still rejects many.
+  EXPECT_LT(passed, pairs * 3 / 4);
+}
+
 TEST(ConflictingSegments, MatchesBruteForceOnDegenerateLattices) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 400; ++trial) {
