@@ -98,12 +98,12 @@ struct Segment {
 /// the headings from the shared end and took 110 instructions a pair.
 class ConflictScreen {
  public:
-  explicit ConflictScreen(std::span<const Segment> segments) : probes_(segments.size()) {
-    for (std::size_t s = 0; s < segments.size(); ++s) {
-      const Segment& g = segments[s];
+  explicit ConflictScreen(std::span<const Segment> segments) {
+    probes_.reserve(segments.size());  // not sized: that would zero megabytes first
+    for (const Segment& g : segments) {
       const int h = heading(g.a, g.b);
-      probes_[s] = {g.a.cwiseMin(g.b), g.a.cwiseMax(g.b),        g.u, g.v,
-                    std::uint8_t(h),   std::uint8_t(reversed(h))};
+      probes_.push_back({g.a.cwiseMin(g.b), g.a.cwiseMax(g.b), g.u, g.v, std::uint8_t(h),
+                         std::uint8_t(reversed(h))});
     }
   }
 
