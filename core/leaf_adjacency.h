@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <numeric>
 #include <span>
 #include <type_traits>
 #include <vector>
 
+#include "core/bulk_array.h"
 #include "core/neighbours.h"
 
 namespace cdf {
@@ -42,7 +44,8 @@ class LeafAdjacency {
       ++begin_[db + 1];
     });
     std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
-    std::vector<Neighbour> unordered(begin_.back());
+    // Both lists are written whole before they are read: not zeroed first (megabytes).
+    const auto unordered = std::make_unique_for_overwrite<Neighbour[]>(begin_.back());
     std::vector<std::uint32_t> fill(begin_.begin(), begin_.end() - 1);
     for (const Pair& p : pairs) {
       unordered[fill[p.a]++] = {p.b, p.contact};
@@ -50,7 +53,7 @@ class LeafAdjacency {
     }
     // In Morton order, as the walk of neighbours() lists them: read back by neighbour, in
     // increasing order, each list fills in that order (a counting sort, not a sort per list).
-    list_.resize(begin_.back());
+    list_.extend(begin_.back());
     std::copy(begin_.begin(), begin_.end() - 1, fill.begin());
     for (std::uint32_t i = 0; i < leaves_.size(); ++i)
       for (std::uint32_t k = begin_[i]; k < begin_[i + 1]; ++k)
@@ -100,7 +103,7 @@ class LeafAdjacency {
   std::vector<NodeId> leaves_;
   std::vector<std::uint32_t> dense_;
   std::vector<std::uint32_t> begin_;
-  std::vector<Neighbour> list_;
+  BulkArray<Neighbour, std::allocator<Neighbour>> list_;
 };
 
 }  // namespace cdf
