@@ -112,7 +112,8 @@ class RootDown {
       for (std::size_t k = 0; k < evaluator_.seeds().size(); ++k) seeds[k] = evaluator_.seeds()[k];
     for (int k = 0; k < Dim<D>::children; ++k) {
       const NodeId child{index(first) + std::uint32_t(k)};
-      if (options_.narrow && !theirs[k].empty()) {
+      // A single candidate is nearest everywhere in the child: nothing to narrow.
+      if (options_.narrow && theirs[k].size() > 1) {
         const std::span<PointId> list = theirs.edit(k);
         theirs.truncate(k, narrow_to_nearest(field_.points(), field_.tree().box(child), list,
                                              list.data(), seeds[k]));
