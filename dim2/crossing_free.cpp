@@ -75,6 +75,7 @@ struct CellLists {
                          segments.size())),
         segment_begin(segments.size() + 1, 0),
         cell_begin(grid.size() + 1, 0) {
+    cells.reserve(3 * segments.size());  // cells about their mean edge: two or three apiece
     for (std::size_t s = 0; s < segments.size(); ++s) {
       grid.visit_segment(segments[s].a, segments[s].b, [&](std::size_t cell) {
         cells.push_back(static_cast<std::uint32_t>(cell));

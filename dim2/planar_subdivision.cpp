@@ -252,8 +252,10 @@ PolygonMesh mesh_of(const HalfEdgeFaces& graph, const std::vector<int>& level,
   // every end, so it has one spare slot.
   std::vector<std::uint32_t> number(xy.size(), none), reached(xy.size() + 1);
   std::uint32_t count = 0;
+  std::size_t live = 0;
   for (std::uint32_t e = 0; e < edges.size(); ++e) {
     if (!graph.alive(e)) continue;
+    ++live;
     for (const std::uint32_t v : {edges[e].a, edges[e].b}) {
       const bool fresh = number[v] == none;
       number[v] = fresh ? count : number[v];
@@ -270,6 +272,10 @@ PolygonMesh mesh_of(const HalfEdgeFaces& graph, const std::vector<int>& level,
   mesh.repairs = repairs;
   for (std::uint32_t v = 0; v < xy.size(); ++v)
     if (representative[v] && number[v] == none) ++mesh.repairs.isolated;
+  // Every live edge borders bounded faces on at most two sides: room for all, grown never.
+  mesh.edges.reserve(live);
+  mesh.polygon_nodes.reserve(2 * live);
+  mesh.polygon_begin.reserve(graph.face_count() + 1);
   for (std::uint32_t e = 0; e < edges.size(); ++e) {
     if (!graph.alive(e)) continue;
     std::uint32_t a = number[edges[e].a], b = number[edges[e].b];
