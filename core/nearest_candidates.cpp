@@ -201,9 +201,14 @@ void narrow_candidates(const Field<D>& field, NodeId leaf, std::vector<PointId>&
 
 template <int D>
 NearestCandidates<D>::NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency,
-                                        const std::function<bool(NodeId)>& wanted)
-    : begin_{0} {
+                                        const std::function<bool(NodeId)>& wanted) {
+  if (field.narrowed() && !wanted) {
+    field_ = &field;
+    adjacency_ = &adjacency;
+    return;
+  }
   begin_.reserve(adjacency.size() + 1);
+  begin_.push_back(0);
   for (const NodeId leaf : adjacency.leaves()) {
     if (!wanted || wanted(leaf)) narrow_candidates(field, leaf, pool_);
     begin_.push_back(static_cast<std::uint32_t>(pool_.size()));

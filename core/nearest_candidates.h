@@ -22,16 +22,21 @@ template <int D>
 class NearestCandidates {
  public:
   /// For every leaf of the adjacency, in its dense numbering; with `wanted`, only for the leaves
-  /// it accepts (the others get an empty list).
+  /// it accepts (the others get an empty list). A narrowed field's lists are already narrowed:
+  /// without `wanted`, they are read where the field keeps them, not copied, so the field and
+  /// the adjacency must then outlive this.
   NearestCandidates(const Field<D>& field, const LeafAdjacency<D>& adjacency,
                     const std::function<bool(NodeId)>& wanted = nullptr);
 
   /// Ascending point indices of dense leaf `leaf`.
   std::span<const PointId> of(std::uint32_t leaf) const {
+    if (field_ != nullptr) return field_->candidates(adjacency_->leaf(leaf));
     return {pool_.data() + begin_[leaf], begin_[leaf + 1] - begin_[leaf]};
   }
 
  private:
+  const Field<D>* field_ = nullptr;  ///< the narrowed field read in place, if it is
+  const LeafAdjacency<D>* adjacency_ = nullptr;
   std::vector<std::uint32_t> begin_;
   std::vector<PointId> pool_;
 };

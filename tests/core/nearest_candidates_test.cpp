@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/multiprecision/cpp_int.hpp>
 #include <cmath>
 #include <random>
@@ -65,6 +66,31 @@ TYPED_TEST(NearestCandidatesTest, KeepsEveryNearestPoint) {
   expect_keeps_every_nearest(clustered<D>(150, 4), 0.1, 2);
   expect_keeps_every_nearest(duplicated<D>(120, 5), 0.1, 3);
   expect_keeps_every_nearest(lattice<D>(D == 2 ? 6 : 3), 0.1, 4);
+}
+
+/// A narrowed field's lists are read in place: the same as the copies made for a filter that
+/// accepts every leaf.
+TYPED_TEST(NearestCandidatesTest, ReadsANarrowedFieldsListsInPlace) {
+  constexpr int D = TypeParam::value;
+  RefineOptions options;
+  options.min_leaf = 0.1;
+  options.subsamples = 3;
+  options.narrow = true;
+  const PointSet<D> pts = clustered<D>(200, 6);
+  const Field<D> f = refine_root_down(pts, Cube<D>{Vec<D>::Constant(-0.5), 2.0}, options,
+                                      CrossesLevel(std::vector<double>{0.05, 0.2, 0.6}));
+  const LeafAdjacency<D> adjacency(f.tree());
+  const NearestCandidates<D> in_place(f, adjacency);
+  const NearestCandidates<D> copied(f, adjacency, [](NodeId) { return true; });
+  std::size_t listed = 0;
+  for (std::uint32_t leaf = 0; leaf < adjacency.size(); ++leaf) {
+    const auto stored = f.candidates(adjacency.leaf(leaf));
+    ASSERT_EQ(in_place.of(leaf).data(), stored.data());
+    ASSERT_EQ(in_place.of(leaf).size(), stored.size());
+    ASSERT_TRUE(std::ranges::equal(in_place.of(leaf), copied.of(leaf))) << "leaf " << leaf;
+    listed += stored.size();
+  }
+  EXPECT_GT(listed, adjacency.size());
 }
 
 using Exact = boost::multiprecision::cpp_rational;
