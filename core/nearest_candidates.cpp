@@ -174,12 +174,13 @@ std::size_t narrow_to_nearest(const PointSet<D>& points, const Box<D>& box,
   const std::size_t count = keep_unbeaten<D>(points, box, in, out, kept_to, first, corners);
   if (count <= 2) return count;
   constexpr int corner_count = Dim<D>::children;
-  std::array<PointId, corner_count> nearest = corners.nearest();
-  std::sort(nearest.begin(), nearest.end());
+  const std::array<PointId, corner_count> nearest = corners.nearest();
   std::array<Rival<D>, corner_count> rivals;
   std::size_t distinct = 0;
+  // Each point once, in any order: a point is dropped if any rival beats it.
   for (int k = 0; k < corner_count; ++k)
-    if (nearest[k] != q && (k == 0 || nearest[k] != nearest[k - 1]))
+    if (nearest[k] != q &&
+        std::find(nearest.begin(), nearest.begin() + k, nearest[k]) == nearest.begin() + k)
       rivals[distinct++] = Rival<D>::of(points[nearest[k]], box);
   if (distinct == 0) return count;
   return keep_unbeaten<D>(out, kept_to, count, {rivals.data(), distinct});
