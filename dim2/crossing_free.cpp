@@ -109,7 +109,7 @@ std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLi
   std::vector<char> kept(segments.size(), 0);
   const ConflictScreen screen(segments);
   for (std::uint32_t rank = 0; rank < segments.size(); ++rank) {
-    const Segment& s = segments[rank];
+    const ConflictScreen::Probe mine = screen.probe(rank);
     const std::span<const std::uint32_t> through(
         lists.cells.data() + lists.segment_begin[rank],
         lists.segment_begin[rank + 1] - lists.segment_begin[rank]);
@@ -119,8 +119,7 @@ std::vector<char> greedy_by_grid(std::span<const Segment> segments, const CellLi
       for (std::uint32_t i = lists.cell_begin[cell]; i < slot_end[cell] && !clash; ++i) {
         const std::uint32_t other = slot_rank[i];
         if (through.size() > 1 && std::exchange(tested[other], rank) == rank) continue;
-        clash = screen.may_conflict(rank, other) &&
-                s.conflicts(segments[other], screen.heading_of(rank), screen.heading_of(other));
+        clash = screen.conflicts(mine, other);
       }
     }
     if (clash) continue;

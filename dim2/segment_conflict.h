@@ -69,13 +69,12 @@ struct Segment {
   Vec<2> a, b;
   std::uint32_t u, v;
 
-  bool conflicts(const Segment& t) const { return conflicts(t, heading(a, b), heading(t.a, t.b)); }
-
-  /// The same, given the headings from a to b of this segment and of t. Most pairs a search
-  /// tests are apart, or share an end (neighbours in a mesh) and head different ways from it;
-  /// which of those a pair is, is unpredictable, so both are decided with one branch, rarely
+  /// Whether the two meet anywhere but at an end they share, or overlap from it. Most pairs a
+  /// search tests are apart, or share an end (neighbours in a mesh) and head different ways from
+  /// it; which of those a pair is, is unpredictable, so both are decided with one branch, rarely
   /// taken, before any predicate.
-  bool conflicts(const Segment& t, int mine, int theirs) const {
+  bool conflicts(const Segment& t) const {
+    const int mine = heading(a, b), theirs = heading(t.a, t.b);
     const bool at_u = (u == t.u) | (u == t.v), shared = at_u | (v == t.u) | (v == t.v);
     // Both headings from the shared end: reversed where it is an end b.
     const bool at_their_a = at_u ? u == t.u : v == t.u;
@@ -85,17 +84,26 @@ struct Segment {
 #ifdef __GNUC__
     asm("" : "+r"(maybe));  // one value: else GCC branches on each part, unpredictably
 #endif
-    if (!maybe) return false;
-    if (shared) return orient(at_u ? a : b, at_u ? b : a, at_their_a ? t.b : t.a) == 0;
-    return conflict_without_shared_end(a, b, t.a, t.b);
+    return maybe && meets(t);
+  }
+
+  /// The predicates' part of conflicts, for a pair whose boxes meet and which, if they share an
+  /// end, head the same way from it: then they overlap exactly when collinear.
+  bool meets(const Segment& t) const {
+    const bool at_u = (u == t.u) | (u == t.v), shared = at_u | (v == t.u) | (v == t.v);
+    if (!shared) return conflict_without_shared_end(a, b, t.a, t.b);
+    const bool at_their_a = at_u ? u == t.u : v == t.u;
+    return orient(at_u ? a : b, at_u ? b : a, at_their_a ? t.b : t.a) == 0;
   }
 };
 
-/// The part of Segment::conflicts that decides most pairs a grid search meets, without a
-/// predicate, from copies laid out for it: each segment's box, its end nodes and its headings
-/// from either end. Three in four of those pairs share an end (neighbours in a mesh), and the
-/// rest are mostly apart; testing them by Segment::conflicts reloaded both segments, recomputed
-/// the headings from the shared end and took 110 instructions a pair.
+/// Segment::conflicts for segments numbered in a copy laid out for a search that tests many
+/// pairs: per segment one record of its size holding its box (the heading names the corners
+/// that are its ends), end nodes and headings from either end. Most pairs are decided from it
+/// without a predicate: three in four share an end (neighbours in a mesh), the rest are mostly
+/// apart. Segment::conflicts recomputed the headings from the shared end, 110 instructions a
+/// pair; a screen apart from the segments cost a second cache miss a pair where most pairs pass
+/// it (long near-parallel fans).
 class ConflictScreen {
  public:
   explicit ConflictScreen(std::span<const Segment> segments) {
@@ -107,10 +115,35 @@ class ConflictScreen {
     }
   }
 
-  /// False only if segments s and t cannot conflict: their boxes are apart, or they share an
-  /// end and head different ways from it. Whenever Segment::conflicts can be true, this is.
-  bool may_conflict(std::uint32_t s, std::uint32_t t) const {
-    const Probe& p = probes_[s];
+  /// What the screen reads of one segment.
+  struct Probe {
+    Vec<2> lo, hi;  ///< the box; the heading tells which corners are the ends
+    std::uint32_t u, v;
+    std::uint8_t heading, reversed;
+
+    /// The segment again, exactly: a is at the low end along every axis it heads up.
+    Segment segment() const {
+      const bool right = (heading & 1) != 0, up = (heading & 2) != 0;
+      return {{right ? lo.x() : hi.x(), up ? lo.y() : hi.y()},
+              {right ? hi.x() : lo.x(), up ? hi.y() : lo.y()},
+              u,
+              v};
+    }
+  };
+
+  /// Segment s's record, to copy once for many tests: a copy is known to stay as it is while
+  /// a search writes elsewhere, so its fields stay in registers.
+  const Probe& probe(std::uint32_t s) const { return probes_[s]; }
+
+  /// Whether the segment of `p` and segment t conflict, as Segment::conflicts decides: the
+  /// screen, then the predicates only.
+  bool conflicts(const Probe& p, std::uint32_t t) const {
+    return may_conflict(p, t) && confirm(p, t);
+  }
+
+  /// False only if the segment of `p` and segment t cannot conflict: their boxes are apart, or
+  /// they share an end and head different ways from it.
+  bool may_conflict(const Probe& p, std::uint32_t t) const {
     const Probe& q = probes_[t];
     // Sharing an end both start or both end at, the headings agree; one starts and one ends at,
     // one heading is the other's reversed.
@@ -124,17 +157,12 @@ class ConflictScreen {
     return maybe;
   }
 
-  /// Segment s's heading from its end a to b.
-  int heading_of(std::uint32_t s) const {
-    return probes_[s].heading;
-  }
-
  private:
-  struct Probe {
-    Vec<2> lo, hi;
-    std::uint32_t u, v;
-    std::uint8_t heading, reversed;
-  };
+  /// The predicates, for the few pairs the screen passes: out of line, so that the search's
+  /// loop keeps its values in registers.
+  [[gnu::noinline]] bool confirm(const Probe& p, std::uint32_t t) const {
+    return p.segment().meets(probes_[t].segment());
+  }
   /// Both axes at once: a branch per comparison would be taken at random.
   static bool boxes_meet(const Probe& p, const Probe& q) {
 #ifdef __SSE2__

@@ -88,7 +88,7 @@ std::vector<char> greedy_by_brute_force(const std::vector<Segment>& s) {
   return kept;
 }
 
-TEST(ConflictScreen, PassesEveryPairThatConflictsAndFewOthers) {
+TEST(ConflictScreen, DecidesAsSegmentConflictsAndScreensOutMostPairs) {
   std::mt19937 rng(29);
   std::size_t pairs = 0, passed = 0, conflicts = 0;
   for (int run = 0; run < 20; ++run) {
@@ -100,11 +100,12 @@ TEST(ConflictScreen, PassesEveryPairThatConflictsAndFewOthers) {
       for (std::uint32_t j = 0; j < s.size(); ++j) {
         if (i == j) continue;
         const bool conflict = s[i].conflicts(s[j]);
-        ASSERT_TRUE(!conflict || screen.may_conflict(i, j))
+        ASSERT_EQ(conflict, segments_conflict(s[i].a, s[i].b, s[j].a, s[j].b));
+        ASSERT_EQ(screen.conflicts(screen.probe(i), j), conflict)
             << "run " << run << ": " << i << ", " << j;
-        ASSERT_EQ(screen.heading_of(i), heading(s[i].a, s[i].b));
+        ASSERT_TRUE(!conflict || screen.may_conflict(screen.probe(i), j));
         ++pairs;
-        passed += screen.may_conflict(i, j);
+        passed += screen.may_conflict(screen.probe(i), j);
         conflicts += conflict;
       }
     }
