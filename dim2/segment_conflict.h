@@ -131,9 +131,9 @@ class ConflictScreen {
     }
   };
 
-  /// Segment s's record, to copy once for many tests: a copy is known to stay as it is while
-  /// a search writes elsewhere, so its fields stay in registers.
-  const Probe& probe(std::uint32_t s) const { return probes_[s]; }
+  /// A copy of segment s's record, for many tests: a copy is known to stay as it is while a
+  /// search writes elsewhere, so its fields stay in registers.
+  Probe probe(std::uint32_t s) const { return probes_[s]; }
 
   /// Whether the segment of `p` and segment t conflict, as Segment::conflicts decides: the
   /// screen, then the predicates only.
