@@ -63,6 +63,16 @@ inline bool conflict_without_shared_end(const Vec<2>& a, const Vec<2>& b, const 
          (o3 == 0 && within_box(a, c, d)) || (o4 == 0 && within_box(b, c, d));
 }
 
+/// Whether segments u-v heading h and s-t heading k (k_back reversed), if they share an end,
+/// head the same way from it: when both start or both end there, the headings agree; when one
+/// starts and one ends there, one is the other's reversed. True if they share no end.
+inline bool alike_at_shared_end(std::uint32_t u, std::uint32_t v, int h, std::uint32_t s,
+                                std::uint32_t t, int k, int k_back) {
+  const bool same_way = (u == s) | (v == t), opposite = (u == t) | (v == s);
+  const bool alike = (same_way & (h == k)) | (opposite & (h == k_back));
+  return (!(same_way | opposite)) | alike;
+}
+
 /// An edge with its ends' coordinates and nodes. Ends are the same point exactly when they are
 /// the same node (the planar repair merges nodes at equal coordinates first).
 struct Segment {
@@ -74,13 +84,9 @@ struct Segment {
   /// it; which of those a pair is, is unpredictable, so both are decided with one branch, rarely
   /// taken, before any predicate.
   bool conflicts(const Segment& t) const {
-    const int mine = heading(a, b), theirs = heading(t.a, t.b);
-    const bool at_u = (u == t.u) | (u == t.v), shared = at_u | (v == t.u) | (v == t.v);
-    // Both headings from the shared end: reversed where it is an end b.
-    const bool at_their_a = at_u ? u == t.u : v == t.u;
-    const int flip = -int(at_u != at_their_a);
-    const bool alike = mine == (theirs ^ ((theirs ^ reversed(theirs)) & flip));
-    bool maybe = boxes_meet(a, b, t.a, t.b) & (!shared | alike);
+    const int theirs = heading(t.a, t.b);
+    bool maybe = boxes_meet(a, b, t.a, t.b) &
+                 alike_at_shared_end(u, v, heading(a, b), t.u, t.v, theirs, reversed(theirs));
 #ifdef __GNUC__
     asm("" : "+r"(maybe));  // one value: else GCC branches on each part, unpredictably
 #endif
@@ -145,12 +151,8 @@ class ConflictScreen {
   /// they share an end and head different ways from it.
   bool may_conflict(const Probe& p, std::uint32_t t) const {
     const Probe& q = probes_[t];
-    // Sharing an end both start or both end at, the headings agree; one starts and one ends at,
-    // one heading is the other's reversed.
-    const bool same_way = (p.u == q.u) | (p.v == q.v), opposite = (p.u == q.v) | (p.v == q.u);
-    const bool alike =
-        (same_way & (p.heading == q.heading)) | (opposite & (p.heading == q.reversed));
-    bool maybe = boxes_meet(p, q) & (!(same_way | opposite) | alike);
+    bool maybe = boxes_meet(p, q) &
+                 alike_at_shared_end(p.u, p.v, p.heading, q.u, q.v, q.heading, q.reversed);
 #ifdef __GNUC__
     asm("" : "+r"(maybe));  // one value: which part fails is unpredictable, so no branch on each
 #endif
