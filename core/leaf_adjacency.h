@@ -37,9 +37,9 @@ class LeafAdjacency {
     std::vector<Pair> pairs;
     // A uniform grid's count, (3^D - 1) / 2 per leaf; graded trees have about as many.
     pairs.reserve(leaves_.size() * (D == 2 ? 4 : 13));
-    for_each_touching_pair<D>(tree, [&](NodeId a, NodeId b) {
+    for_each_touching_pair<D>(tree, [&](NodeId a, NodeId b, Contact c) {
       const std::uint32_t da = dense_[index(a)], db = dense_[index(b)];
-      pairs.push_back({da, db, contact(tree, a, b)});
+      pairs.push_back({da, db, c});
       ++begin_[da + 1];
       ++begin_[db + 1];
     });

@@ -127,10 +127,25 @@ constexpr std::uint32_t lower_half(int axis) {
   return mask;
 }
 
-/// Calls fn(a, b) once for every unordered pair of distinct leaves whose closed boxes meet, in
-/// time linear in the pairs: within each node its children's pairs (every 2^D children meet at
-/// their centre), then of two touching nodes the children of the larger that touch the other,
-/// until both are leaves. Each leaf pair descends from one pair of siblings, by one path.
+/// How two distinct nodes known to touch meet: across a face if they abut along one axis only,
+/// else at a corner. The walk below has both nodes at hand, where contact() reads them again and
+/// first tests whether they touch at all.
+template <int D>
+Contact touching_contact(const Node<D>& a, const Node<D>& b) {
+  const std::uint64_t sa = Tree<D>::cells(a.level), sb = Tree<D>::cells(b.level);
+  int abutting = 0;
+  for (int i = 0; i < D; ++i) {
+    const std::uint64_t alo = a.anchor[i], blo = b.anchor[i];
+    abutting += (alo + sa == blo) | (blo + sb == alo);
+  }
+  return abutting == 1 ? Contact::face : Contact::corner;
+}
+
+/// Calls fn(a, b, contact) once for every unordered pair of distinct leaves whose closed boxes
+/// meet, with how they meet (face or corner), in time linear in the pairs: within each node its
+/// children's pairs (every 2^D children meet at their centre), then of two touching nodes the
+/// children of the larger that touch the other, until both are leaves. Each leaf pair descends from
+/// one pair of siblings, by one path.
 template <int D, class Fn>
 void for_each_touching_pair(const Tree<D>& tree, Fn&& fn) {
   constexpr int children = Dim<D>::children;
@@ -152,7 +167,7 @@ void for_each_touching_pair(const Tree<D>& tree, Fn&& fn) {
       const Node<D>& na = tree.node(p.a);
       const Node<D>& nb = tree.node(p.b);
       if (na.is_leaf() && nb.is_leaf()) {
-        fn(p.a, p.b);
+        fn(p.a, p.b, touching_contact<D>(na, nb));
         continue;
       }
       const bool split_a = !na.is_leaf() && (nb.is_leaf() || na.level <= nb.level);
