@@ -7,6 +7,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <utility>
 #include <vector>
@@ -31,7 +32,9 @@ inline void stable_sort_by(std::vector<std::uint32_t>& order, std::span<const st
   };
   const std::size_t n = order.size();
   if (n < 2) return;
-  std::vector<Item> items(n), moved(n);
+  // Written whole before they are read: not zeroed first.
+  auto items = std::make_unique_for_overwrite<Item[]>(n);
+  auto moved = std::make_unique_for_overwrite<Item[]>(n);
   // Bytes every key shares leave the order as it is: only the others are counted and passed.
   std::uint64_t all = ~std::uint64_t{0}, any = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -44,13 +47,13 @@ inline void stable_sort_by(std::vector<std::uint32_t>& order, std::span<const st
   for (int d = 0; d < 8; ++d)
     if (((all ^ any) >> (8 * d) & 255) != 0) varying[passes++] = d;
   std::array<std::array<std::uint32_t, 256>, 8> count{};
-  for (const Item& item : items)
-    for (int p = 0; p < passes; ++p) ++count[p][item.key >> (8 * varying[p]) & 255];
+  for (std::size_t i = 0; i < n; ++i)
+    for (int p = 0; p < passes; ++p) ++count[p][items[i].key >> (8 * varying[p]) & 255];
   for (int p = 0; p < passes; ++p) {
     const int shift = 8 * varying[p];
     std::uint32_t start = 0;
     for (std::uint32_t& c : count[p]) start += std::exchange(c, start);
-    for (const Item& item : items) moved[count[p][item.key >> shift & 255]++] = item;
+    for (std::size_t i = 0; i < n; ++i) moved[count[p][items[i].key >> shift & 255]++] = items[i];
     items.swap(moved);
   }
   for (std::size_t i = 0; i < n; ++i) order[i] = items[i].index;
