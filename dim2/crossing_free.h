@@ -25,8 +25,8 @@ enum class CrossingSearch {
 std::vector<char> keep_crossing_free(std::span<const Segment> by_priority,
                                      CrossingSearch search = CrossingSearch::automatic);
 
-/// Whether each segment conflicts with any other: a sweep that drops the later of every pair it
-/// finds (so that no two it keeps cross behind it), then the kept ones not yet in a conflict
+/// Whether each segment conflicts with any other: a sweep that drops one segment of every pair
+/// it finds (so that no two it keeps cross behind it), then the kept ones not yet in a conflict
 /// against the dropped, by sweeps over both while the dropped are many and a grid for the rest.
 std::vector<char> conflicting_segments(std::span<const Segment> segments);
 

@@ -109,7 +109,9 @@ class GridCells {
   }
 
   Vec<2> lo_;
-  double inverse_, side_;
+  double inverse_;
+  // Both follow from inverse_; kept so that the visits and the point grid's queries divide less.
+  double side_;
   double pad_;  ///< how far a segment's rows are widened: a rounding's worth
   int count_[2];
 };
